@@ -1,0 +1,16 @@
+<?xml version="1.0"?>
+<?xml-model href="http://download.ros.org/schema/package_format3.xsd" schematypens="http://www.w3.org/2001/XMLSchema"?>
+<package format="3">
+  <name>freegait_learner</name>
+  <version>0.1.0</version>
+  <description>Partial-rule reinforcement learner node (SPEC §3). Skeleton until its issue lands.</description>
+  <maintainer email="freegait@example.org">freegait developers</maintainer>
+  <license>Apache-2.0</license>
+
+  <exec_depend>rclpy</exec_depend>
+  <exec_depend>freegait_msgs</exec_depend>
+
+  <export>
+    <build_type>ament_python</build_type>
+  </export>
+</package>

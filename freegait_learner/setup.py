@@ -1,0 +1,20 @@
+from setuptools import find_packages, setup
+
+package_name = "freegait_learner"
+
+setup(
+    name=package_name,
+    version="0.1.0",
+    packages=find_packages(exclude=["test"]),
+    data_files=[
+        ("share/ament_index/resource_index/packages", ["resource/" + package_name]),
+        ("share/" + package_name, ["package.xml"]),
+    ],
+    install_requires=["setuptools"],
+    zip_safe=True,
+    maintainer="freegait developers",
+    maintainer_email="freegait@example.org",
+    description="Partial-rule reinforcement learner node (SPEC §3). Skeleton until its issue lands.",
+    license="Apache-2.0",
+    entry_points={"console_scripts": []},
+)

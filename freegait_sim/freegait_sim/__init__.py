@@ -1,0 +1,1 @@
+"""Simulated hexapod of freegait: pure core (hexapod, terrain), conversions, rclpy node."""
