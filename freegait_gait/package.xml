@@ -3,7 +3,7 @@
 <package format="3">
   <name>freegait_gait</name>
   <version>0.1.0</version>
-  <description>Gait node: gait state, the basic stepping rule, CCN recovery and the tripod reference (SPEC §2). Skeleton until its issue lands.</description>
+  <description>Gait node: gait state, stepping rule, CCN recovery, tripod reference (SPEC §2).</description>
   <maintainer email="freegait@example.org">freegait developers</maintainer>
   <license>Apache-2.0</license>
 

@@ -14,7 +14,7 @@ setup(
     zip_safe=True,
     maintainer="freegait developers",
     maintainer_email="freegait@example.org",
-    description="Gait node: gait state, the basic stepping rule, CCN recovery and the tripod reference (SPEC §2). Skeleton until its issue lands.",
+    description="Gait node: gait state, stepping rule, CCN recovery, tripod reference (SPEC §2).",
     license="Apache-2.0",
     entry_points={"console_scripts": []},
 )

@@ -3,7 +3,7 @@
 <package format="3">
   <name>freegait_learner</name>
   <version>0.1.0</version>
-  <description>Partial-rule reinforcement learner node (SPEC §3). Skeleton until its issue lands.</description>
+  <description>Partial-rule reinforcement learner node (SPEC §3).</description>
   <maintainer email="freegait@example.org">freegait developers</maintainer>
   <license>Apache-2.0</license>
 

@@ -14,7 +14,7 @@ setup(
     zip_safe=True,
     maintainer="freegait developers",
     maintainer_email="freegait@example.org",
-    description="Partial-rule reinforcement learner node (SPEC §3). Skeleton until its issue lands.",
+    description="Partial-rule reinforcement learner node (SPEC §3).",
     license="Apache-2.0",
     entry_points={"console_scripts": []},
 )

@@ -1,1 +1,1 @@
-"""Gait node: gait state, the basic stepping rule, CCN recovery and the tripod reference (SPEC §2). Skeleton until its issue lands."""
+"""Gait node: gait state, stepping rule, CCN recovery, tripod reference (SPEC §2)."""

@@ -1,1 +1,1 @@
-"""Partial-rule reinforcement learner node (SPEC §3). Skeleton until its issue lands."""
+"""Partial-rule reinforcement learner node (SPEC §3)."""

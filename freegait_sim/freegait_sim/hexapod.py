@@ -11,41 +11,70 @@ import math
 from dataclasses import dataclass, field
 
 import numpy as np
-from freegait_msgs.robot import LEGS, NEIGHBOURS, is_stable, unstable_pairs
 
+from freegait_msgs.robot import LEGS, NEIGHBOURS, is_stable, unstable_pairs
 from freegait_sim.terrain import Terrain
+
+
+def param(default, doc: str):
+    """A parameter field: ``doc`` (meaning, unit) is what the node's descriptor and README show."""
+    return field(default=default, metadata={"doc": doc})
 
 
 @dataclass(frozen=True)
 class HexapodParams:
-    """Parameters of the simulated robot and its scenario."""
+    """Parameters of the simulated robot and its scenario (each field's ``doc`` gives its unit)."""
 
-    workspace_radius: float = 0.030
-    """Radius of each foot's disc workspace around its nominal point [m] (SPEC §1 [choice])."""
-    landing_fraction: float = 0.9
-    """Intended landing point: the workspace boundary in the heading direction times this [1]."""
-    body_length: float = 0.20
-    """Distance between the front and rear legs' nominal points along x [m] (Genghis-like)."""
-    body_width: float = 0.16
-    """Distance between the left and right legs' nominal points along y [m]."""
-    heading: float = 0.0
-    """Initial heading in the body frame [rad], 0 = forward."""
-    initial_posture: str = "nominal"
-    """``nominal``: every foot at its nominal point; ``random``: uniform in its disc (seeded)."""
-    heading_mean_slices: float = 0.0
-    """Random heading changes (SPEC §5): mean segment length [slices] of piecewise-constant
-    headings drawn uniformly in [-pi, pi); 0 disables them (heading from ``set_velocity`` only)."""
-    terrain: str = "flat"
-    """``flat``, ``random`` (seeded hole map) or the path of a map_server YAML file."""
-    hole_fraction: float = 0.3
-    """Share of hole cells in a ``random`` terrain [1]."""
-    terrain_size: float = 10.0
-    """Side of a ``random`` terrain, centred on the start [m]; outside it there is ground."""
-    terrain_resolution: float = 0.01
-    """Cell side of a ``random`` terrain [m]."""
-    max_speed: float = 10.0
-    """Commanded speeds above this are refused as absurd [m/s]; the magnitude of a valid command
-    is otherwise unused: its direction sets the heading, zero means stand."""
+    workspace_radius: float = param(
+        0.030,
+        "Radius of each foot's disc workspace around its nominal point [m] (SPEC §1 [choice]).",
+    )
+    landing_fraction: float = param(
+        0.9,
+        "Intended landing point: the workspace boundary in the heading direction times this [1].",
+    )
+    body_length: float = param(
+        0.20,
+        "Distance between the front and rear legs' nominal points along x [m] (Genghis-like).",
+    )
+    body_width: float = param(
+        0.16,
+        "Distance between the left and right legs' nominal points along y [m].",
+    )
+    heading: float = param(
+        0.0,
+        "Initial heading in the body frame [rad], 0 = forward.",
+    )
+    initial_posture: str = param(
+        "nominal",
+        "nominal: every foot at its nominal point; random: uniform in its disc (seeded).",
+    )
+    heading_mean_slices: float = param(
+        0.0,
+        "Random heading changes (SPEC §5): mean segment length [slices] of piecewise-constant "
+        "headings drawn uniformly in [-pi, pi); 0 disables them (heading from cmd_vel only).",
+    )
+    terrain: str = param(
+        "flat",
+        "flat, random (seeded hole map) or the path of a map_server YAML file.",
+    )
+    hole_fraction: float = param(
+        0.3,
+        "Share of hole cells in a ``random`` terrain [1].",
+    )
+    terrain_size: float = param(
+        10.0,
+        "Side of a ``random`` terrain, centred on the start [m]; outside it there is ground.",
+    )
+    terrain_resolution: float = param(
+        0.01,
+        "Cell side of a ``random`` terrain [m].",
+    )
+    max_speed: float = param(
+        10.0,
+        "Commanded speeds above this are refused as absurd [m/s]; otherwise only the direction "
+        "of the command is used (it sets the heading), and zero means stand.",
+    )
 
     def __post_init__(self) -> None:
         checks = {
@@ -169,9 +198,7 @@ class Hexapod:
 
     # -- Gymnasium-style API ------------------------------------------------------------------
 
-    def reset(
-        self, seed: int | None = None, options: dict | None = None
-    ) -> tuple[LegStates, dict]:
+    def reset(self, seed: int | None = None, options: dict | None = None) -> tuple[LegStates, dict]:
         """Start a new run. ``options["feet_offsets"]`` (shape (6, 2) [m]) overrides the posture.
 
         Returns:
@@ -352,4 +379,3 @@ class Hexapod:
             s.standing = s.pending_standing
         s.pending_heading = s.pending_standing = None
         return self.observe()
-

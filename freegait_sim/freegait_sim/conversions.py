@@ -1,0 +1,139 @@
+"""Message <-> core conversions of the sim node. Pure functions, no rclpy."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+from builtin_interfaces.msg import Time
+from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue
+from geometry_msgs.msg import Point, TransformStamped, Vector3
+from nav_msgs.msg import OccupancyGrid, Odometry
+from std_msgs.msg import ColorRGBA, Header
+from visualization_msgs.msg import Marker, MarkerArray
+
+from freegait_msgs.msg import LegStates as LegStatesMsg
+from freegait_msgs.msg import Reward
+from freegait_sim.hexapod import LegStates
+from freegait_sim.terrain import Terrain
+
+
+def leg_states_to_msg(state: LegStates, stamp: Time, frame: str) -> LegStatesMsg:
+    """Core ``LegStates`` -> ``freegait_msgs/LegStates`` (feet in ``frame``, the body frame)."""
+    return LegStatesMsg(
+        header=Header(stamp=stamp, frame_id=frame),
+        slice=state.slice,
+        heading=state.heading,
+        standing=state.standing,
+        lifted=[bool(v) for v in state.lifted],
+        foot_x=state.feet[:, 0],
+        foot_y=state.feet[:, 1],
+        rear_margin=state.rear_margin,
+    )
+
+
+def reward_to_msg(slice_: int, info: dict, stamp: Time) -> Reward:
+    """The info of ``Hexapod.step`` for slice ``slice_`` -> ``freegait_msgs/Reward``."""
+    return Reward(
+        header=Header(stamp=stamp),
+        slice=slice_,
+        advance=info["advance"],
+        unblocked_advance=info["unblocked_advance"],
+        blocked=info["blocked"],
+        held=info["held"],
+    )
+
+
+def velocity_from_twist(linear: Vector3) -> tuple[float, float]:
+    """The planar command of a Twist's linear part [m/s]; z and angular parts are not used."""
+    return float(linear.x), float(linear.y)
+
+
+def odometry(
+    position: np.ndarray,
+    heading: float,
+    advance: float,
+    slice_period: float,
+    stamp: Time,
+    odom_frame: str,
+    base_frame: str,
+) -> tuple[Odometry, TransformStamped]:
+    """Body pose in ``odom_frame`` (yaw 0, REP 105) and the matching transform.
+
+    The twist is the last slice's advance over ``slice_period``, along the heading, in the body
+    frame [m/s].
+    """
+    odom = Odometry(header=Header(stamp=stamp, frame_id=odom_frame), child_frame_id=base_frame)
+    odom.pose.pose.position.x, odom.pose.pose.position.y = float(position[0]), float(position[1])
+    odom.pose.pose.orientation.w = 1.0
+    speed = advance / slice_period
+    odom.twist.twist.linear.x = speed * math.cos(heading)
+    odom.twist.twist.linear.y = speed * math.sin(heading)
+    tf = TransformStamped(header=odom.header, child_frame_id=base_frame)
+    tf.transform.translation.x = odom.pose.pose.position.x
+    tf.transform.translation.y = odom.pose.pose.position.y
+    tf.transform.rotation.w = 1.0
+    return odom, tf
+
+
+def terrain_to_msg(terrain: Terrain, stamp: Time, frame: str) -> OccupancyGrid:
+    """Terrain -> ``nav_msgs/OccupancyGrid``: holes 100 (occupied), ground 0. A flat terrain is an
+    empty grid."""
+    grid = OccupancyGrid(header=Header(stamp=stamp, frame_id=frame))
+    rows, cols = terrain.holes.shape
+    grid.info.map_load_time = stamp
+    grid.info.resolution = float(terrain.resolution)
+    grid.info.width, grid.info.height = cols, rows
+    grid.info.origin.position.x, grid.info.origin.position.y = map(float, terrain.origin)
+    grid.info.origin.orientation.w = 1.0
+    grid.data = np.where(terrain.holes, 100, 0).astype(np.int8).ravel()
+    return grid
+
+
+_DOWN = ColorRGBA(r=0.1, g=0.7, b=0.2, a=1.0)
+_UP = ColorRGBA(r=0.9, g=0.2, b=0.1, a=1.0)
+_DISC = ColorRGBA(r=0.5, g=0.5, b=0.9, a=0.3)
+_HEADING = ColorRGBA(r=1.0, g=0.8, b=0.0, a=1.0)
+_LIFT_HEIGHT = 0.02  # m, how high a lifted foot is drawn
+
+
+def markers(
+    state: LegStates, nominal: np.ndarray, radius: float, stamp: Time, frame: str
+) -> MarkerArray:
+    """Feet (green down, red up), workspaces and the heading arrow, for RViz or Foxglove."""
+    header = Header(stamp=stamp, frame_id=frame)
+    out = []
+    for i in range(6):
+        disc = Marker(header=header, ns="workspaces", id=i, type=Marker.CYLINDER, color=_DISC)
+        disc.pose.position.x, disc.pose.position.y = map(float, nominal[i])
+        disc.pose.orientation.w = 1.0
+        disc.scale = Vector3(x=2 * radius, y=2 * radius, z=0.001)
+        foot = Marker(header=header, ns="feet", id=i, type=Marker.SPHERE)
+        foot.color = _UP if state.lifted[i] else _DOWN
+        foot.pose.position.x, foot.pose.position.y = map(float, state.feet[i])
+        foot.pose.position.z = _LIFT_HEIGHT if state.lifted[i] else 0.0
+        foot.pose.orientation.w = 1.0
+        foot.scale = Vector3(x=0.01, y=0.01, z=0.01)
+        out += [disc, foot]
+    arrow = Marker(header=header, ns="heading", id=0, type=Marker.ARROW, color=_HEADING)
+    length = 0.0 if state.standing else 0.1
+    arrow.points = [
+        Point(),
+        Point(x=length * math.cos(state.heading), y=length * math.sin(state.heading)),
+    ]
+    arrow.scale = Vector3(x=0.008, y=0.016, z=0.02)
+    out.append(arrow)
+    return MarkerArray(markers=out)
+
+
+def diagnostics(name: str, counters: dict[str, int], stamp: Time) -> DiagnosticArray:
+    """Interlock counters as one ``DiagnosticStatus``: WARN once any input was refused."""
+    refused = sum(counters[k] for k in ("rejected_unstable", "wrong_slice", "bad_cmd_vel"))
+    status = DiagnosticStatus(
+        level=DiagnosticStatus.WARN if refused else DiagnosticStatus.OK,
+        name=name,
+        message=f"{refused} inputs refused" if refused else "ok",
+        hardware_id="freegait_sim",
+        values=[KeyValue(key=k, value=str(v)) for k, v in sorted(counters.items())],
+    )
+    return DiagnosticArray(header=Header(stamp=stamp), status=[status])

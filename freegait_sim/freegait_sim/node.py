@@ -1,0 +1,200 @@
+"""The sim node: carries the ``Hexapod`` core over the freegait topic contract (SPEC §4)."""
+
+from __future__ import annotations
+
+import dataclasses
+import sys
+from dataclasses import dataclass
+
+import rclpy
+from diagnostic_msgs.msg import DiagnosticArray
+from geometry_msgs.msg import Twist, TwistStamped
+from nav_msgs.msg import OccupancyGrid, Odometry
+from rcl_interfaces.msg import ParameterDescriptor
+from rclpy.exceptions import ParameterException
+from rclpy.executors import ExternalShutdownException
+from rclpy.node import Node
+from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy
+from tf2_msgs.msg import TFMessage
+from visualization_msgs.msg import MarkerArray
+
+from freegait_msgs.msg import LegStates, Reward, StepCommand
+from freegait_sim import conversions
+from freegait_sim.hexapod import Hexapod, HexapodParams, param
+from freegait_sim.terrain import TerrainError
+
+# Commands: reliable, small depth. Latest state and the terrain: latched for late joiners.
+COMMAND_QOS = QoSProfile(depth=10, reliability=ReliabilityPolicy.RELIABLE)
+LATCHED_QOS = QoSProfile(
+    depth=1, reliability=ReliabilityPolicy.RELIABLE, durability=DurabilityPolicy.TRANSIENT_LOCAL
+)
+STREAM_QOS = QoSProfile(depth=10, reliability=ReliabilityPolicy.RELIABLE)
+TF_QOS = QoSProfile(depth=100, reliability=ReliabilityPolicy.RELIABLE)
+
+
+@dataclass(frozen=True)
+class SimNodeConfig:
+    """Node parameters besides the robot's (``HexapodParams``)."""
+
+    mode: str = param(
+        "lockstep",
+        "lockstep: a slice runs when its StepCommand arrives (deterministic); realtime: slices at "
+        "a fixed rate, a missing command is a missed slice and the robot holds.",
+    )
+    slice_period: float = param(
+        0.1, "Duration of a slice [s]: the realtime rate, and the time base of odom twist."
+    )
+    seed: int = param(0, "Seed of the run (initial posture, random terrain, headings).")
+    cmd_vel_stamped: bool = param(
+        False, "Subscribe to cmd_vel as geometry_msgs/TwistStamped instead of Twist."
+    )
+    odom_frame: str = param("odom", "World frame of odometry, tf and the terrain.")
+    base_frame: str = param("base_link", "Body frame (REP 103) of feet and markers.")
+
+    def __post_init__(self) -> None:
+        if self.mode not in ("lockstep", "realtime"):
+            raise ValueError(f"mode must be lockstep or realtime, got {self.mode!r}")
+        if not self.slice_period > 0:
+            raise ValueError(f"slice_period must be > 0 s, got {self.slice_period}")
+
+
+def _declare(node: Node, cls):
+    """Declare every field of dataclass ``cls`` as a parameter; return the filled instance."""
+    values = {}
+    for f in dataclasses.fields(cls):
+        descriptor = ParameterDescriptor(description=f.metadata["doc"], read_only=True)
+        values[f.name] = node.declare_parameter(f.name, f.default, descriptor).value
+    return cls(**values)
+
+
+class SimNode(Node):
+    """Simulated hexapod. See the README for topics and parameters."""
+
+    def __init__(self, **kwargs) -> None:
+        super().__init__("freegait_sim", **kwargs)
+        self.config = _declare(self, SimNodeConfig)
+        self.hexapod = Hexapod(_declare(self, HexapodParams))
+        self.hexapod.reset(seed=self.config.seed)
+        self.refused = {"wrong_slice": 0, "bad_cmd_vel": 0, "missed_slices": 0}
+        self.pending: StepCommand | None = None
+
+        self.pub_states = self.create_publisher(LegStates, "freegait/leg_states", LATCHED_QOS)
+        self.pub_reward = self.create_publisher(Reward, "freegait/reward", STREAM_QOS)
+        self.pub_odom = self.create_publisher(Odometry, "odom", STREAM_QOS)
+        self.pub_tf = self.create_publisher(TFMessage, "tf", TF_QOS)
+        self.pub_terrain = self.create_publisher(OccupancyGrid, "freegait/terrain", LATCHED_QOS)
+        self.pub_markers = self.create_publisher(MarkerArray, "freegait/markers", STREAM_QOS)
+        self.pub_diag = self.create_publisher(DiagnosticArray, "diagnostics", STREAM_QOS)
+        self.create_subscription(
+            StepCommand, "freegait/step_command", self.on_step_command, COMMAND_QOS
+        )
+        twist = TwistStamped if self.config.cmd_vel_stamped else Twist
+        self.create_subscription(twist, "cmd_vel", self.on_cmd_vel, COMMAND_QOS)
+        if self.config.mode == "realtime":
+            self.create_timer(self.config.slice_period, self.on_slice_timer)
+        self.create_timer(1.0, self.publish_diagnostics)
+
+        stamp = self.get_clock().now().to_msg()
+        frame = self.config.odom_frame
+        self.pub_terrain.publish(conversions.terrain_to_msg(self.hexapod.terrain, stamp, frame))
+        self.publish_slice(stamp, advance=0.0)
+        self.get_logger().info(
+            f"up: {self.config.mode} mode, terrain {self.hexapod.params.terrain}, "
+            f"seed {self.config.seed}"
+        )
+
+    # -- callbacks --------------------------------------------------------------------------
+
+    def on_step_command(self, msg: StepCommand) -> None:
+        current = self.hexapod.observe().slice
+        if msg.slice != current:
+            self.refuse("wrong_slice", f"step command for slice {msg.slice}, current {current}")
+        elif self.config.mode == "lockstep":
+            self.run_slice(msg)
+        else:
+            self.pending = msg
+
+    def on_slice_timer(self) -> None:
+        command, self.pending = self.pending, None
+        if command is None:
+            self.refused["missed_slices"] += 1
+        self.run_slice(command)
+
+    def on_cmd_vel(self, msg: Twist | TwistStamped) -> None:
+        linear = msg.twist.linear if isinstance(msg, TwistStamped) else msg.linear
+        try:
+            self.hexapod.set_velocity(*conversions.velocity_from_twist(linear))
+        except ValueError as exc:
+            self.refuse("bad_cmd_vel", f"cmd_vel refused, last heading kept: {exc}")
+
+    # -- work -------------------------------------------------------------------------------
+
+    def run_slice(self, command: StepCommand | None) -> None:
+        """Execute (or hold) the current slice and publish its outcome and the next state."""
+        slice_ = self.hexapod.observe().slice
+        if command is None:
+            _, _, _, _, info = self.hexapod.hold("no step command in time")
+        else:
+            _, _, _, _, info = self.hexapod.step(command.up)
+        if info["rejected"] and command is not None:
+            self.get_logger().warn(
+                f"slice {slice_}: {info['rejected']}; robot holds",
+                throttle_duration_sec=1.0,
+            )
+            self.publish_diagnostics()
+        stamp = self.get_clock().now().to_msg()
+        self.pub_reward.publish(conversions.reward_to_msg(slice_, info, stamp))
+        self.publish_slice(stamp, info["advance"])
+
+    def publish_slice(self, stamp, advance: float) -> None:
+        state = self.hexapod.observe()
+        c = self.config
+        odom, tf = conversions.odometry(
+            self.hexapod.position, state.heading, advance, c.slice_period, stamp,
+            c.odom_frame, c.base_frame,
+        )  # fmt: skip
+        self.pub_odom.publish(odom)
+        self.pub_tf.publish(TFMessage(transforms=[tf]))
+        self.pub_markers.publish(
+            conversions.markers(
+                state,
+                self.hexapod.nominal,
+                self.hexapod.params.workspace_radius,
+                stamp,
+                c.base_frame,
+            )  # fmt: skip
+        )
+        self.pub_states.publish(conversions.leg_states_to_msg(state, stamp, c.base_frame))
+
+    def refuse(self, counter: str, message: str) -> None:
+        self.refused[counter] += 1
+        self.get_logger().warn(message, throttle_duration_sec=1.0)
+        self.publish_diagnostics()
+
+    def publish_diagnostics(self) -> None:
+        counters = self.hexapod.counters | self.refused
+        counters["slice"] = self.hexapod.observe().slice
+        stamp = self.get_clock().now().to_msg()
+        self.pub_diag.publish(conversions.diagnostics("freegait_sim: interlock", counters, stamp))
+
+
+def main(args: list[str] | None = None) -> int:
+    rclpy.init(args=args)
+    try:
+        node = SimNode()
+    except (TerrainError, ValueError, ParameterException) as exc:
+        rclpy.logging.get_logger("freegait_sim").fatal(f"cannot start: {exc}")
+        rclpy.try_shutdown()
+        return 1
+    try:
+        rclpy.spin(node)
+    except (KeyboardInterrupt, ExternalShutdownException):
+        pass
+    finally:
+        node.destroy_node()
+        rclpy.try_shutdown()
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
