@@ -1,0 +1,215 @@
+"""Core tests of the simulated hexapod; expectations worked out by hand in the comments."""
+
+import math
+
+import numpy as np
+import pytest
+from freegait_msgs.robot import is_stable
+
+from freegait_sim.hexapod import Hexapod, HexapodParams, rear_margin
+from freegait_sim.terrain import Terrain
+
+R = 0.030  # default workspace radius [m]
+L = 0.9 * R  # default landing point along the heading [m]
+
+
+def up(*legs):
+    return [leg in legs for leg in range(1, 7)]
+
+
+def robot(offsets=None, **params):
+    hexapod = Hexapod(HexapodParams(**params))
+    hexapod.reset(seed=0, options={"feet_offsets": offsets} if offsets is not None else None)
+    return hexapod
+
+
+def x_offsets(*xs):
+    """Feet offsets along x only, one value per leg."""
+    return [[x, 0.0] for x in xs]
+
+
+@pytest.mark.parametrize(
+    ("offsets", "legs", "advance"),
+    [
+        # nominal feet, legs 1 and 4 step: S = 2 * 0.027, n = 4 -> 0.0135
+        (x_offsets(0, 0, 0, 0, 0, 0), (1, 4), 0.0135),
+        # tripod {1, 4, 5} from the nominal posture: S = 3 * 0.027, n = 3 -> 0.027
+        (x_offsets(0, 0, 0, 0, 0, 0), (1, 4, 5), 0.027),
+        # one leg steps from -0.02: S = 0.047, n = 5 -> 0.0094
+        (x_offsets(0, 0, -0.02, 0, 0, 0), (3,), 0.0094),
+        # tripod {2, 3, 6} from -0.01, -0.02, -0.03: S = 0.037 + 0.047 + 0.057, n = 3 -> 0.047;
+        # supporters 1, 4, 5 at +0.02, +0.025, +0.02 have margins >= 0.05, so no cut
+        (x_offsets(0.02, -0.01, -0.02, 0.025, 0.02, -0.03), (2, 3, 6), 0.047),
+    ],
+)
+def test_advance_is_s_over_n(offsets, legs, advance):
+    hexapod = robot(offsets)
+    before = hexapod.observe().feet.copy()
+    state, reward, terminated, truncated, info = hexapod.step(up(*legs))
+    assert reward == pytest.approx(advance, abs=1e-12)
+    assert not info["blocked"] and not terminated and not truncated
+    assert hexapod.position == pytest.approx([advance, 0.0])
+    for leg in range(1, 7):
+        i = leg - 1
+        if leg in legs:  # transferred to the landing point, in the air
+            assert state.lifted[i]
+            assert state.feet[i] - hexapod.nominal[i] == pytest.approx([L, 0.0])
+        else:  # supporting: pushed back by the advance
+            assert not state.lifted[i]
+            assert state.feet[i] == pytest.approx(before[i] - [advance, 0.0])
+
+
+def test_partial_blocking_cuts_advance_to_smallest_rear_margin():
+    # Leg 6 supports 0.005 m ahead of its rear border (x offset -0.025, heading 0). Tripod
+    # {1, 4, 5} asks S/n = 0.027 but the body can only advance 0.005; leg 6 ends on its border.
+    hexapod = robot(x_offsets(0, 0, 0, 0, 0, -0.025))
+    state, reward, _, _, info = hexapod.step(up(1, 4, 5))
+    assert reward == pytest.approx(0.005)
+    assert info["blocked"] and info["unblocked_advance"] == pytest.approx(0.027)
+    assert state.rear_margin[5] == pytest.approx(0.0, abs=1e-12)
+
+
+def test_full_blocking_by_a_leg_at_its_border():
+    hexapod = robot(x_offsets(0, 0, -R, 0, 0, 0))  # leg 3 at its rear border
+    state, reward, _, _, info = hexapod.step(up(1, 4))
+    assert reward == 0.0 and info["blocked"]
+    assert hexapod.position == pytest.approx([0.0, 0.0])
+    # stepping leg 3 itself unblocks: S = 0.057, n = 5
+    hexapod.step(up())
+    _, reward, _, _, info = hexapod.step(up(3))
+    assert reward == pytest.approx(0.057 / 5) and not info["blocked"]
+
+
+@pytest.mark.parametrize(
+    ("offset", "heading", "margin"),
+    [
+        ((0.0, 0.0), 0.0, R),  # centre: the radius in any direction
+        ((0.0, 0.0), 1.0, R),
+        ((L, 0.0), 0.0, L + R),  # at the landing point: 0.057
+        ((-R, 0.0), 0.0, 0.0),  # on the rear border
+        # p = (0.01, 0.02): p.h + sqrt((p.h)^2 - |p|^2 + r^2), |p|^2 = 0.0005, r^2 = 0.0009
+        ((0.01, 0.02), 0.0, 0.01 + math.sqrt(0.0005)),  # p.h = 0.01 -> 0.0323607
+        ((0.01, 0.02), math.pi / 2, 0.02 + math.sqrt(0.0008)),  # p.h = 0.02 -> 0.0482843
+        ((0.01, 0.02), math.pi, -0.01 + math.sqrt(0.0005)),  # p.h = -0.01 -> 0.0123607
+    ],
+)
+def test_rear_margin_on_the_disc(offset, heading, margin):
+    assert rear_margin(np.array(offset), heading, R) == pytest.approx(margin, abs=1e-12)
+
+
+def test_heading_change_redefines_every_rear_border():
+    hexapod = robot(x_offsets(0.01, 0.01, 0.01, 0.01, 0.01, 0.01))
+    assert hexapod.observe().rear_margin == pytest.approx([0.04] * 6)
+    hexapod.set_velocity(-1.0, 0.0)  # walk backwards: applies from the next slice
+    assert hexapod.observe().rear_margin == pytest.approx([0.04] * 6)
+    state, *_ = hexapod.step(up())
+    assert state.heading == pytest.approx(math.pi)
+    assert state.rear_margin == pytest.approx([0.02] * 6)
+
+
+def test_landing_on_the_nearest_valid_foothold():
+    # Leg 1: nominal (0.1, 0.084) with body_width 0.168. Slice 0 lifts it: S = 0.027, n = 5, body
+    # advances 0.0054, so the foot (held at L in the body frame) is over world (0.1324, 0.084),
+    # cell (row 8, col 13) of a 1 cm grid at the origin: a hole. Ground cell centres nearest:
+    # (0.125, 0.085) at 0.00747 m; (0.135, 0.075) at 0.00937 m. It lands at (0.125, 0.085):
+    # body frame (0.125 - 0.0054, 0.085) = (0.1196, 0.085).
+    holes = np.zeros((20, 20), dtype=bool)
+    holes[8, 13] = True
+    hexapod = Hexapod(HexapodParams(body_width=0.168))
+    hexapod.terrain = Terrain(holes=holes, resolution=0.01, origin=(0.0, 0.0))
+    hexapod.reset(seed=0)
+    hexapod.step(up(1))
+    assert hexapod.position == pytest.approx([0.0054, 0.0])
+    state, reward, _, _, info = hexapod.step(up())
+    assert not state.lifted[0] and info["stuck"] == []
+    assert state.feet[0] == pytest.approx([0.1196, 0.085])
+    assert reward == 0.0
+
+
+def test_a_step_that_cannot_land_stays_up_and_cancels_neighbour_lifts():
+    # Every cell of leg 1's disc is a hole; legs 2 and 3 stand outside the grid (ground).
+    hexapod = Hexapod(HexapodParams())
+    hexapod.terrain = Terrain(holes=np.ones((20, 20), dtype=bool), resolution=0.01, origin=(0.05, 0.03))
+    hexapod.reset(seed=0)
+    hexapod.step(up(1))
+    state, _, _, _, info = hexapod.step(up(2))  # 1 down (cannot), 2 up (would be unstable)
+    assert state.lifted.tolist() == up(1)
+    assert info["stuck"] == [1] and info["cancelled"] == [2]
+    assert hexapod.counters["cancelled_lifts"] == 1
+
+
+def test_unstable_command_is_rejected_and_the_robot_holds():
+    hexapod = robot(x_offsets(0, 0, 0, 0, 0, 0))
+    before = hexapod.observe()
+    state, reward, _, _, info = hexapod.step(up(1, 2))  # neighbours 1-2
+    assert info["held"] and "1-2" in info["rejected"] and reward == 0.0
+    assert state.slice == before.slice + 1
+    assert np.array_equal(state.feet, before.feet) and not state.lifted.any()
+    assert hexapod.counters["rejected_unstable"] == 1
+
+
+def test_interlock_over_a_long_random_run():
+    """Whatever it is sent, the robot is never in an unstable configuration."""
+    params = HexapodParams(
+        initial_posture="random", heading_mean_slices=5, terrain="random", hole_fraction=0.6
+    )
+    hexapod = Hexapod(params)
+    hexapod.reset(seed=3)
+    rng = np.random.default_rng(4)
+    rejected = 0
+    for _ in range(3000):
+        state, reward, _, _, info = hexapod.step(rng.random(6) < 0.4)
+        rejected += info["rejected"] is not None
+        assert is_stable(state.lifted)
+        assert 0.0 <= reward <= 2 * R
+        assert np.all(np.linalg.norm(state.feet - hexapod.nominal, axis=1) <= R + 1e-9)
+        assert np.all(state.rear_margin >= 0.0)
+    assert rejected > 100  # the run did send unstable commands
+
+
+def test_seeded_runs_are_bit_for_bit_identical():
+    params = HexapodParams(
+        initial_posture="random", heading_mean_slices=10, terrain="random", hole_fraction=0.3
+    )
+
+    def run(seed):
+        hexapod = Hexapod(params)
+        states = [hexapod.reset(seed=seed)[0]]
+        rng = np.random.default_rng(seed)
+        rewards = []
+        for _ in range(300):
+            state, reward, *_ = hexapod.step(rng.random(6) < 0.3)
+            states.append(state)
+            rewards.append(reward)
+        return np.stack([s.feet for s in states]), np.array([s.heading for s in states]), rewards
+
+    a, b, c = run(7), run(7), run(8)
+    assert np.array_equal(a[0], b[0]) and np.array_equal(a[1], b[1]) and a[2] == b[2]
+    assert not np.array_equal(a[0], c[0])
+
+
+@pytest.mark.parametrize(("vx", "vy"), [(math.nan, 0.0), (0.0, math.inf), (1e6, 0.0)])
+def test_bad_velocity_is_refused_and_heading_kept(vx, vy):
+    hexapod = robot()
+    hexapod.set_velocity(0.0, 0.2)
+    hexapod.step(up())
+    with pytest.raises(ValueError):
+        hexapod.set_velocity(vx, vy)
+    state, *_ = hexapod.step(up())
+    assert state.heading == pytest.approx(math.pi / 2) and not state.standing
+
+
+def test_zero_velocity_stands():
+    hexapod = robot()
+    hexapod.set_velocity(0.0, 0.0)
+    hexapod.step(up())
+    state, reward, *_ = hexapod.step(up(1, 4, 5))
+    assert state.standing and reward == 0.0
+
+
+def test_tripod_on_a_straight_flat_line_matches_the_hand_computation():
+    # From the nominal posture: first slice L = 0.027, then 2L = 0.054 per slice (README).
+    hexapod = robot()
+    rewards = [hexapod.step(up(*((1, 4, 5), (2, 3, 6))[k % 2]))[1] for k in range(20)]
+    assert rewards[0] == pytest.approx(L)
+    assert rewards[1:] == pytest.approx([2 * L] * 19)
