@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import dataclasses
+import signal
 import sys
 from dataclasses import dataclass
 
@@ -179,6 +180,9 @@ class SimNode(Node):
 
 
 def main(args: list[str] | None = None) -> int:
+    # SIGTERM (what launchers and process managers send) stops the node like Ctrl-C: rclpy's
+    # handler chains to this one, so spin ends with KeyboardInterrupt rather than mid-callback.
+    signal.signal(signal.SIGTERM, signal.default_int_handler)
     rclpy.init(args=args)
     try:
         node = SimNode()

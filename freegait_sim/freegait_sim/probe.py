@@ -8,6 +8,7 @@ executed slice, and odometry stamped like the reward of its slice.
 from __future__ import annotations
 
 import math
+import signal
 import sys
 import time
 
@@ -96,6 +97,7 @@ def report(probe: TripodProbe) -> str:
 
 
 def main(args: list[str] | None = None) -> int:
+    signal.signal(signal.SIGTERM, signal.default_int_handler)  # as the sim node does
     rclpy.init(args=args)
     node = TripodProbe()
     deadline = time.monotonic() + 30.0 + node.slices

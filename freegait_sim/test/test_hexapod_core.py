@@ -4,8 +4,8 @@ import math
 
 import numpy as np
 import pytest
-from freegait_msgs.robot import is_stable
 
+from freegait_msgs.robot import is_stable
 from freegait_sim.hexapod import Hexapod, HexapodParams, rear_margin
 from freegait_sim.terrain import Terrain
 
@@ -129,7 +129,9 @@ def test_landing_on_the_nearest_valid_foothold():
 def test_a_step_that_cannot_land_stays_up_and_cancels_neighbour_lifts():
     # Every cell of leg 1's disc is a hole; legs 2 and 3 stand outside the grid (ground).
     hexapod = Hexapod(HexapodParams())
-    hexapod.terrain = Terrain(holes=np.ones((20, 20), dtype=bool), resolution=0.01, origin=(0.05, 0.03))
+    hexapod.terrain = Terrain(
+        holes=np.ones((20, 20), dtype=bool), resolution=0.01, origin=(0.05, 0.03)
+    )
     hexapod.reset(seed=0)
     hexapod.step(up(1))
     state, _, _, _, info = hexapod.step(up(2))  # 1 down (cannot), 2 up (would be unstable)

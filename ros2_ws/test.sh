@@ -1,0 +1,15 @@
+#!/usr/bin/env bash
+# The test command of the README: set up (idempotent), lint, then every test (core, graph over
+# DDS, installed executables). Extra arguments go to pytest.
+set -euo pipefail
+ws="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
+top="$(dirname "$ws")"
+bash "$ws/setup.sh"
+# shellcheck source=env.sh
+source "$ws/env.sh"
+cd "$top"
+ruff check .
+ruff format --check .
+# lark (used by rosidl's parser) imports deprecated sre_* modules: not ours to fix.
+python -m pytest -q -p no:cacheprovider -W "ignore::DeprecationWarning:lark.utils" \
+  freegait_sim/test tests "$@"

@@ -1,0 +1,193 @@
+"""Graph tests in one process: the real sim node and test nodes over DDS (no mocked ROS)."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+from diagnostic_msgs.msg import DiagnosticArray
+from geometry_msgs.msg import Twist, TwistStamped
+from nav_msgs.msg import OccupancyGrid, Odometry
+from rclpy.node import Node
+from rclpy.parameter import Parameter
+
+from freegait_msgs.msg import LegStates, Reward, StepCommand
+from freegait_sim.node import COMMAND_QOS, LATCHED_QOS, STREAM_QOS, SimNode
+from freegait_sim.probe import TripodProbe, tripod_up
+
+
+def overrides(**params):
+    return [Parameter(name, value=value) for name, value in params.items()]
+
+
+class Driver(Node):
+    """A test node speaking the sim's contract: records everything, sends what a test says."""
+
+    def __init__(self, twist=Twist, **kwargs) -> None:
+        super().__init__("test_driver", **kwargs)
+        self.states: dict[int, LegStates] = {}
+        self.rewards: dict[int, Reward] = {}
+        self.odom: dict[tuple[int, int], Odometry] = {}
+        self.counters: dict[str, int] = {}
+        self.terrain: OccupancyGrid | None = None
+        self.cmd = self.create_publisher(StepCommand, "freegait/step_command", COMMAND_QOS)
+        self.vel = self.create_publisher(twist, "cmd_vel", COMMAND_QOS)
+        self.create_subscription(LegStates, "freegait/leg_states", self.on_states, LATCHED_QOS)
+        self.create_subscription(Reward, "freegait/reward", self.on_reward, STREAM_QOS)
+        self.create_subscription(Odometry, "odom", self.on_odom, STREAM_QOS)
+        self.create_subscription(DiagnosticArray, "diagnostics", self.on_diag, STREAM_QOS)
+        self.create_subscription(OccupancyGrid, "freegait/terrain", self.on_terrain, LATCHED_QOS)
+
+    def on_states(self, msg):
+        self.states[msg.slice] = msg
+
+    def on_reward(self, msg):
+        self.rewards[msg.slice] = msg
+
+    def on_odom(self, msg):
+        self.odom[(msg.header.stamp.sec, msg.header.stamp.nanosec)] = msg
+
+    def on_diag(self, msg):
+        self.counters = {kv.key: int(kv.value) for kv in msg.status[0].values}
+
+    def on_terrain(self, msg):
+        self.terrain = msg
+
+    def ready(self) -> bool:
+        return self.cmd.get_subscription_count() > 0 and 0 in self.states
+
+    def step(self, graph, slice_, up) -> LegStates:
+        """Command slice ``slice_``; wait for its reward, its odometry and the next state."""
+        self.cmd.publish(StepCommand(slice=slice_, up=up, strategy="test"))
+        graph.spin_until(
+            lambda: (
+                slice_ + 1 in self.states
+                and slice_ in self.rewards
+                and self.odom_at(self.rewards[slice_]) is not None
+            )
+        )
+        return self.states[slice_ + 1]
+
+    def odom_at(self, reward: Reward) -> Odometry | None:
+        """The odometry the sim published with ``reward`` (same stamp)."""
+        return self.odom.get((reward.header.stamp.sec, reward.header.stamp.nanosec))
+
+
+@pytest.fixture
+def driven(graph):
+    """A sim node with default parameters and a ready test driver."""
+    graph.add(SimNode)
+    driver = graph.add(Driver)
+    graph.spin_until(driver.ready)
+    return graph, driver
+
+
+def test_tripod_in_lockstep_over_dds_odometry_equals_sum_of_rewards(graph):
+    graph.add(SimNode)
+    probe = graph.add(TripodProbe, parameter_overrides=overrides(slices=20))
+    graph.spin_until(lambda: probe.done)
+    assert [r.slice for r in probe.rewards] == list(range(20))
+    advances = [r.advance for r in probe.rewards]
+    # README: tripod from the nominal posture, L = 0.9 * 0.03 = 0.027, then 2L per slice
+    assert advances[0] == pytest.approx(0.027)
+    assert advances[1:] == pytest.approx([0.054] * 19)
+    final = probe.final_odom().pose.pose.position
+    assert final.x == pytest.approx(sum(advances), abs=1e-12) and final.y == pytest.approx(0.0)
+
+
+def test_odometry_follows_random_headings_slice_by_slice(graph):
+    graph.add(
+        SimNode,
+        parameter_overrides=overrides(initial_posture="random", heading_mean_slices=4.0, seed=3),
+    )
+    driver = graph.add(Driver)
+    graph.spin_until(driver.ready)
+    expected = np.zeros(2)
+    for k in range(30):
+        heading = driver.states[k].heading
+        driver.step(graph, k, tripod_up(k))
+        expected += driver.rewards[k].advance * np.array([math.cos(heading), math.sin(heading)])
+        pose = driver.odom_at(driver.rewards[k]).pose.pose.position
+        assert [pose.x, pose.y] == pytest.approx(expected, abs=1e-12)
+    assert len({round(s.heading, 9) for s in driver.states.values()}) > 2  # headings did change
+    assert sum(r.advance for r in driver.rewards.values()) > 0.1
+
+
+def test_unstable_step_command_is_rejected_counted_and_the_robot_holds(driven):
+    graph, driver = driven
+    before = driver.states[0]
+    after = driver.step(graph, 0, [True, True, False, False, False, False])  # legs 1, 2 neighbours
+    assert driver.rewards[0].held and driver.rewards[0].advance == 0.0
+    assert not any(after.lifted)
+    assert np.array_equal(after.foot_x, before.foot_x)
+    assert np.array_equal(after.foot_y, before.foot_y)
+    graph.spin_until(lambda: driver.counters.get("rejected_unstable") == 1)
+    # the sim goes on: the next (stable) command executes
+    assert any(driver.step(graph, 1, tripod_up(1)).lifted)
+    assert driver.rewards[1].advance > 0
+
+
+def test_command_for_another_slice_is_ignored_and_counted(driven):
+    graph, driver = driven
+    driver.cmd.publish(StepCommand(slice=5, up=tripod_up(5)))
+    graph.spin_until(lambda: driver.counters.get("wrong_slice") == 1)
+    assert driver.rewards == {} and max(driver.states) == 0
+    driver.step(graph, 0, tripod_up(0))
+    assert driver.rewards[0].advance == pytest.approx(0.027)
+
+
+def test_bad_cmd_vel_is_refused_and_the_last_valid_heading_kept(driven):
+    graph, driver = driven
+    bad = [(math.nan, 0.0), (0.0, math.inf), (1e6, 0.0)]
+    for n, (x, y) in enumerate(bad[:1], start=1):
+        driver.vel.publish(Twist(linear=_vec(x, y)))
+        graph.spin_until(lambda n=n: driver.counters.get("bad_cmd_vel") == n)
+    assert driver.step(graph, 0, tripod_up(0)).heading == 0.0
+    driver.vel.publish(Twist(linear=_vec(0.0, 0.5)))
+    k = 1
+    while driver.states[k].heading != pytest.approx(math.pi / 2):
+        assert k < 5, "the valid cmd_vel never took effect"
+        driver.step(graph, k, tripod_up(k))
+        k += 1
+    for n, (x, y) in enumerate(bad, start=2):
+        driver.vel.publish(Twist(linear=_vec(x, y)))
+        graph.spin_until(lambda n=n: driver.counters.get("bad_cmd_vel") == n)
+    for _ in range(2):
+        assert driver.step(graph, k, tripod_up(k)).heading == pytest.approx(math.pi / 2)
+        k += 1
+
+
+def test_twist_stamped_behind_a_parameter(graph):
+    graph.add(SimNode, parameter_overrides=overrides(cmd_vel_stamped=True))
+    driver = graph.add(Driver, twist=TwistStamped)
+    graph.spin_until(lambda: driver.ready() and driver.vel.get_subscription_count() > 0)
+    msg = TwistStamped()
+    msg.twist.linear = _vec(0.0, -1.0)
+    driver.vel.publish(msg)
+    k = 0
+    while driver.states[k].heading != pytest.approx(-math.pi / 2):
+        assert k < 5, "TwistStamped cmd_vel never took effect"
+        driver.step(graph, k, tripod_up(k))
+        k += 1
+
+
+def test_random_terrain_is_latched_for_late_joiners(graph):
+    graph.add(
+        SimNode,
+        parameter_overrides=overrides(terrain="random", terrain_size=1.0, hole_fraction=0.4),
+    )
+    driver = graph.add(Driver)  # created after the sim published the terrain
+    graph.spin_until(lambda: driver.terrain is not None)
+    grid = driver.terrain
+    assert (grid.info.width, grid.info.height) == (100, 100)
+    assert grid.info.resolution == pytest.approx(0.01)
+    assert grid.info.origin.position.x == pytest.approx(-0.5)
+    share = np.mean(np.array(grid.data) == 100)
+    assert share == pytest.approx(0.4, abs=0.03) and set(np.unique(grid.data)) == {0, 100}
+
+
+def _vec(x, y):
+    from geometry_msgs.msg import Vector3
+
+    return Vector3(x=x, y=y)
