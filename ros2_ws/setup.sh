@@ -39,6 +39,11 @@ mkdir -p "$stamps"
 want="$mode $(hash_of "${reqs[@]}")"
 if [ "$(cat "$stamps/pip" 2>/dev/null)" != "$want" ]; then
   echo "freegait setup: installing pinned packages"
+  if [ "$mode" = system ]; then
+    # The system's ROS Python extensions are built against the system numpy: keep that one.
+    grep -v '^numpy==' "$ws/requirements.txt" > "$stamps/requirements-system.txt"
+    reqs=("$stamps/requirements-system.txt")
+  fi
   "$venv/bin/python" -m pip install --quiet --disable-pip-version-check \
     $(printf -- '-r %s ' "${reqs[@]}")
   if [ "$mode" = wheels ]; then

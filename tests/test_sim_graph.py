@@ -191,3 +191,25 @@ def _vec(x, y):
     from geometry_msgs.msg import Vector3
 
     return Vector3(x=x, y=y)
+
+
+def test_realtime_mode_counts_missed_slices_and_holds(graph):
+    graph.add(SimNode, parameter_overrides=overrides(mode="realtime", slice_period=0.1))
+    driver = graph.add(Driver)
+    graph.spin_until(driver.ready)
+    graph.spin_until(lambda: len(driver.rewards) >= 3)  # no commands sent: every slice missed
+    assert all(r.held and r.advance == 0.0 for r in driver.rewards.values())
+    graph.spin_until(lambda: driver.counters.get("missed_slices", 0) >= 3)
+    # answer each new state with the tripod: slices now execute at the timer's rate
+    answered = set()
+
+    def answer_and_check():
+        latest = max(driver.states)
+        if latest not in answered:
+            answered.add(latest)
+            driver.cmd.publish(StepCommand(slice=latest, up=tripod_up(latest)))
+        return sum(not r.held for r in driver.rewards.values()) >= 3
+
+    graph.spin_until(answer_and_check, timeout=10)
+    executed = [r for r in driver.rewards.values() if not r.held]
+    assert all(r.advance > 0 for r in executed)

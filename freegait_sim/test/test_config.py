@@ -1,0 +1,26 @@
+"""config/sim.yaml and the README carry every parameter of the node, with the code's defaults."""
+
+import dataclasses
+from pathlib import Path
+
+import pytest
+import yaml
+
+from freegait_sim.hexapod import HexapodParams
+from freegait_sim.node import SimNodeConfig
+
+PKG = Path(__file__).resolve().parent.parent
+FIELDS = [*dataclasses.fields(SimNodeConfig), *dataclasses.fields(HexapodParams)]
+
+
+def test_yaml_has_every_parameter_with_its_default():
+    params = yaml.safe_load((PKG / "config" / "sim.yaml").read_text())["freegait_sim"]
+    params = params["ros__parameters"]
+    assert set(params) == {f.name for f in FIELDS}
+    for f in FIELDS:
+        assert params[f.name] == f.default and type(params[f.name]) is type(f.default), f.name
+
+
+@pytest.mark.parametrize("field", FIELDS, ids=lambda f: f.name)
+def test_readme_documents_every_parameter(field):
+    assert f"`{field.name}`" in (PKG.parent / "README.md").read_text()
