@@ -72,13 +72,13 @@ if ! python -c "import tf2_msgs.msg" 2>/dev/null || [ -d "$ws/install/tf2_msgs" 
   paths+=("$ws/vendor/tf2_msgs")
 fi
 
-want="$(cd "$top" && git ls-files -co --exclude-standard -- "${paths[@]#"$top"/}" | sort \
-  | xargs sha256sum | sha256sum | cut -d' ' -f1) ${paths[*]}"
+want="$(find "${paths[@]}" -type f -not -path '*/__pycache__/*' -print0 | sort -z \
+  | xargs -0 sha256sum | sha256sum | cut -d' ' -f1) ${paths[*]}"
 if [ "$(cat "$stamps/build" 2>/dev/null)" != "$want" ] || [ ! -d "$ws/install" ]; then
   echo "freegait setup: colcon build"
   (cd "$ws" && colcon --log-base "$ws/log" build --base-paths "${paths[@]}" \
     --build-base "$ws/build" --install-base "$ws/install" \
-    --event-handlers console_direct- --cmake-args -DBUILD_TESTING=OFF >/dev/null) \
-    || { echo "freegait setup: colcon build failed, see $ws/log/latest_build" >&2; exit 1; }
+    --event-handlers console_direct- --cmake-args -DBUILD_TESTING=OFF >"$stamps/build.log" 2>&1) \
+    || { tail -n 40 "$stamps/build.log" >&2; echo "freegait setup: colcon build failed" >&2; exit 1; }
   echo "$want" > "$stamps/build"
 fi
