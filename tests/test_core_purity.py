@@ -5,7 +5,12 @@ import sys
 
 import pytest
 
-CORE_MODULES = ["freegait_msgs.robot", "freegait_sim.hexapod", "freegait_sim.terrain"]
+CORE_MODULES = [
+    "freegait_msgs.robot",
+    "freegait_sim.hexapod",
+    "freegait_sim.terrain",
+    "freegait_gait.rules",
+]
 
 
 @pytest.mark.parametrize("module", CORE_MODULES)
