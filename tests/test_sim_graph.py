@@ -7,7 +7,7 @@ import math
 import numpy as np
 import pytest
 from diagnostic_msgs.msg import DiagnosticArray
-from geometry_msgs.msg import Twist, TwistStamped
+from geometry_msgs.msg import Twist, TwistStamped, Vector3
 from nav_msgs.msg import OccupancyGrid, Odometry
 from rclpy.node import Node
 from rclpy.parameter import Parameter
@@ -108,8 +108,14 @@ def test_odometry_follows_random_headings_slice_by_slice(graph):
         heading = driver.states[k].heading
         driver.step(graph, k, tripod_up(k))
         expected += driver.rewards[k].advance * np.array([math.cos(heading), math.sin(heading)])
-        pose = driver.odom_at(driver.rewards[k]).pose.pose.position
+        odom = driver.odom_at(driver.rewards[k])
+        pose, twist = odom.pose.pose.position, odom.twist.twist.linear
         assert [pose.x, pose.y] == pytest.approx(expected, abs=1e-12)
+        # twist: this slice's advance over slice_period (0.1 s), along this slice's heading
+        speed = driver.rewards[k].advance / 0.1
+        assert [twist.x, twist.y] == pytest.approx(
+            [speed * math.cos(heading), speed * math.sin(heading)], abs=1e-12
+        )
     assert len({round(s.heading, 9) for s in driver.states.values()}) > 2  # headings did change
     assert sum(r.advance for r in driver.rewards.values()) > 0.1
 
@@ -188,8 +194,6 @@ def test_random_terrain_is_latched_for_late_joiners(graph):
 
 
 def _vec(x, y):
-    from geometry_msgs.msg import Vector3
-
     return Vector3(x=x, y=y)
 
 

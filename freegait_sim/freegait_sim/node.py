@@ -98,7 +98,8 @@ class SimNode(Node):
         stamp = self.get_clock().now().to_msg()
         frame = self.config.odom_frame
         self.pub_terrain.publish(conversions.terrain_to_msg(self.hexapod.terrain, stamp, frame))
-        self.publish_slice(stamp, advance=0.0)
+        state = self.hexapod.observe()
+        self.publish_slice(state, stamp, state.heading, advance=0.0)
         self.get_logger().info(
             f"up: {self.config.mode} mode, terrain {self.hexapod.params.terrain}, "
             f"seed {self.config.seed}"
@@ -132,43 +133,41 @@ class SimNode(Node):
 
     def run_slice(self, command: StepCommand | None) -> None:
         """Execute (or hold) the current slice and publish its outcome and the next state."""
-        slice_ = self.hexapod.observe().slice
+        executed = self.hexapod.observe()
         if command is None:
-            _, _, _, _, info = self.hexapod.hold("no step command in time")
+            state, _, _, _, info = self.hexapod.hold("no step command in time")
         else:
-            _, _, _, _, info = self.hexapod.step(command.up)
-        if info["rejected"] and command is not None:
-            self.get_logger().warn(
-                f"slice {slice_}: {info['rejected']}; robot holds",
-                throttle_duration_sec=1.0,
-            )
-            self.publish_diagnostics()
+            state, _, _, _, info = self.hexapod.step(command.up)
+            if info["rejected"]:
+                self.report(f"slice {executed.slice}: {info['rejected']}; robot holds")
         stamp = self.get_clock().now().to_msg()
-        self.pub_reward.publish(conversions.reward_to_msg(slice_, info, stamp))
-        self.publish_slice(stamp, info["advance"])
+        self.pub_reward.publish(conversions.reward_to_msg(executed.slice, info, stamp))
+        # The body moved along the heading of the executed slice, not the next one's.
+        self.publish_slice(state, stamp, executed.heading, info["advance"])
 
-    def publish_slice(self, stamp, advance: float) -> None:
-        state = self.hexapod.observe()
+    def publish_slice(self, state, stamp, heading: float, advance: float) -> None:
+        """Publish odometry and tf (the last ``advance`` along ``heading``), markers and the leg
+        states that open the next slice."""
         c = self.config
         odom, tf = conversions.odometry(
-            self.hexapod.position, state.heading, advance, c.slice_period, stamp,
+            self.hexapod.position, heading, advance, c.slice_period, stamp,
             c.odom_frame, c.base_frame,
         )  # fmt: skip
         self.pub_odom.publish(odom)
         self.pub_tf.publish(TFMessage(transforms=[tf]))
+        radius = self.hexapod.params.workspace_radius
         self.pub_markers.publish(
-            conversions.markers(
-                state,
-                self.hexapod.nominal,
-                self.hexapod.params.workspace_radius,
-                stamp,
-                c.base_frame,
-            )  # fmt: skip
+            conversions.markers(state, self.hexapod.nominal, radius, stamp, c.base_frame)
         )
         self.pub_states.publish(conversions.leg_states_to_msg(state, stamp, c.base_frame))
 
     def refuse(self, counter: str, message: str) -> None:
+        """Count a refused input of the node's own (the core counts rejected commands)."""
         self.refused[counter] += 1
+        self.report(message)
+
+    def report(self, message: str) -> None:
+        """Warn (throttled: this runs in the control loop) and publish the counters now."""
         self.get_logger().warn(message, throttle_duration_sec=1.0)
         self.publish_diagnostics()
 
