@@ -44,8 +44,9 @@ if [ "$(cat "$stamps/pip" 2>/dev/null)" != "$want" ]; then
     grep -v '^numpy==' "$ws/requirements.txt" > "$stamps/requirements-system.txt"
     reqs=("$stamps/requirements-system.txt")
   fi
-  "$venv/bin/python" -m pip install --quiet --disable-pip-version-check \
-    $(printf -- '-r %s ' "${reqs[@]}")
+  pip_args=()
+  for r in "${reqs[@]}"; do pip_args+=(-r "$r"); done
+  "$venv/bin/python" -m pip install --quiet --disable-pip-version-check "${pip_args[@]}"
   if [ "$mode" = wheels ]; then
     # The ROS wheels were built in a manylinux container: the CMake export files of every
     # interface package recorded that machine's Python and numpy include directories
@@ -54,7 +55,8 @@ if [ "$(cat "$stamps/pip" 2>/dev/null)" != "$want" ]; then
     # interpreter's include directory and this venv's numpy.
     py_inc="$("$venv/bin/python" -c 'import sysconfig; print(sysconfig.get_paths()["include"])')"
     np_inc="$("$venv/bin/python" -c 'import numpy; print(numpy.get_include())')"
-    { grep -rlZ --include='*.cmake' '/opt/python/cp311-cp311' "$venv/share" || true; } | xargs -0 -r sed -i \
+    { grep -rlZ --include='*.cmake' '/opt/python/cp311-cp311' "$venv/share" || true; } \
+      | xargs -0 -r sed -i \
       -e "s#/opt/python/cp311-cp311/lib/python3.11/site-packages/numpy/_core/include#${np_inc}#g" \
       -e "s#/opt/python/cp311-cp311/include/python3.11#${py_inc}#g"
   fi

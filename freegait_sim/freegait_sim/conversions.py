@@ -44,11 +44,6 @@ def reward_to_msg(slice_: int, info: dict, stamp: Time) -> Reward:
     )
 
 
-def velocity_from_twist(linear: Vector3) -> tuple[float, float]:
-    """The planar command of a Twist's linear part [m/s]; z and angular parts are not used."""
-    return float(linear.x), float(linear.y)
-
-
 def odometry(
     position: np.ndarray,
     heading: float,

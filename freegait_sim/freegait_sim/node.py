@@ -125,7 +125,7 @@ class SimNode(Node):
     def on_cmd_vel(self, msg: Twist | TwistStamped) -> None:
         linear = msg.twist.linear if isinstance(msg, TwistStamped) else msg.linear
         try:
-            self.hexapod.set_velocity(*conversions.velocity_from_twist(linear))
+            self.hexapod.set_velocity(linear.x, linear.y)  # z and angular parts are unused
         except ValueError as exc:
             self.refuse("bad_cmd_vel", f"cmd_vel refused, last heading kept: {exc}")
 
