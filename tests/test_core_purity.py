@@ -10,6 +10,7 @@ CORE_MODULES = [
     "freegait_sim.hexapod",
     "freegait_sim.terrain",
     "freegait_gait.rules",
+    "freegait_gait.strategies",
 ]
 
 

@@ -54,3 +54,39 @@ def allowed(rels: str) -> list[bool]:
     for k, leg in enumerate(CIRCUIT):
         out[leg - 1] = rels[k - 1] == "<" and rels[k] == ">"
     return out
+
+
+def rewrite_towards_ccn3(rels: str, overrides: dict[int, str]) -> dict[int, str]:
+    """The CCN recovery rewrites (SPEC §2) on the virtual state ``rels`` + ``overrides``.
+
+    While the virtual CCN is below 3, the first ``>><`` (circuit order from leg 1, cyclic) has its
+    middle symbol rewritten to ``<`` (giving ``><<``); while above 3, the first ``><<`` has its
+    middle rewritten to ``>`` (giving ``>><``). Only middle symbols change, so no ``<>`` around a
+    leg about to step is touched.
+
+    Args:
+        rels: the real relations.
+        overrides: remembered virtual symbols by relation index (not modified).
+
+    Returns:
+        The new overrides (the old ones plus the rewrites made).
+    """
+    out = dict(overrides)
+    for _ in range(6):
+        virtual = apply(rels, out)
+        n = ccn(virtual)
+        if n == 3:
+            break
+        pattern, symbol = (">><", "<") if n < 3 else ("><<", ">")
+        matches = [
+            k for k in range(6) if "".join(virtual[(k + d) % 6] for d in (-1, 0, 1)) == pattern
+        ]
+        if not matches:
+            break
+        out[matches[0]] = symbol
+    return out
+
+
+def apply(rels: str, overrides: dict[int, str]) -> str:
+    """Relations with the remembered virtual symbols put in place."""
+    return "".join(overrides.get(k, r) for k, r in enumerate(rels))
