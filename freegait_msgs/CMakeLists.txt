@@ -16,10 +16,12 @@ rosidl_generate_interfaces(${PROJECT_NAME}
   DEPENDENCIES std_msgs
 )
 
-# Robot knowledge (pure Python) shipped inside the generated Python package as freegait_msgs.robot.
-# A module, not a second ament_python_install_package of the same name, which rosidl_generator_py
-# on Jazzy refuses (it installs that package itself).
-ament_python_install_module(python/robot.py DESTINATION_SUFFIX ${PROJECT_NAME})
+# Pure-Python modules shipped inside the generated Python package: freegait_msgs.robot (robot
+# knowledge, standard library only), freegait_msgs.contract (topic names and QoS) and
+# freegait_msgs.node_main (the main() of every node). Plain install(): rosidl_generator_py on Jazzy
+# installs the package itself and ament_python_install_* refuse a second install into it.
+install(FILES python/robot.py python/contract.py python/node_main.py
+  DESTINATION "${PYTHON_INSTALL_DIR}/${PROJECT_NAME}")
 
 ament_export_dependencies(rosidl_default_runtime)
 ament_package()

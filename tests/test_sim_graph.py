@@ -12,8 +12,20 @@ from nav_msgs.msg import OccupancyGrid, Odometry
 from rclpy.node import Node
 from rclpy.parameter import Parameter
 
+from freegait_msgs.contract import (
+    CMD_VEL,
+    COMMAND_QOS,
+    DIAGNOSTICS,
+    LATCHED_QOS,
+    LEG_STATES,
+    ODOM,
+    REWARD,
+    STEP_COMMAND,
+    STREAM_QOS,
+    TERRAIN,
+)  # fmt: skip
 from freegait_msgs.msg import LegStates, Reward, StepCommand
-from freegait_sim.node import COMMAND_QOS, LATCHED_QOS, STREAM_QOS, SimNode
+from freegait_sim.node import SimNode
 from freegait_sim.probe import TripodProbe, tripod_up
 
 
@@ -31,13 +43,13 @@ class Driver(Node):
         self.odom: dict[tuple[int, int], Odometry] = {}
         self.counters: dict[str, int] = {}
         self.terrain: OccupancyGrid | None = None
-        self.cmd = self.create_publisher(StepCommand, "freegait/step_command", COMMAND_QOS)
-        self.vel = self.create_publisher(twist, "cmd_vel", COMMAND_QOS)
-        self.create_subscription(LegStates, "freegait/leg_states", self.on_states, LATCHED_QOS)
-        self.create_subscription(Reward, "freegait/reward", self.on_reward, STREAM_QOS)
-        self.create_subscription(Odometry, "odom", self.on_odom, STREAM_QOS)
-        self.create_subscription(DiagnosticArray, "diagnostics", self.on_diag, STREAM_QOS)
-        self.create_subscription(OccupancyGrid, "freegait/terrain", self.on_terrain, LATCHED_QOS)
+        self.cmd = self.create_publisher(StepCommand, STEP_COMMAND, COMMAND_QOS)
+        self.vel = self.create_publisher(twist, CMD_VEL, COMMAND_QOS)
+        self.create_subscription(LegStates, LEG_STATES, self.on_states, LATCHED_QOS)
+        self.create_subscription(Reward, REWARD, self.on_reward, STREAM_QOS)
+        self.create_subscription(Odometry, ODOM, self.on_odom, STREAM_QOS)
+        self.create_subscription(DiagnosticArray, DIAGNOSTICS, self.on_diag, STREAM_QOS)
+        self.create_subscription(OccupancyGrid, TERRAIN, self.on_terrain, LATCHED_QOS)
 
     def on_states(self, msg):
         self.states[msg.slice] = msg

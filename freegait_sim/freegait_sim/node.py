@@ -3,34 +3,38 @@
 from __future__ import annotations
 
 import dataclasses
-import signal
 import sys
 from dataclasses import dataclass
 
-import rclpy
 from diagnostic_msgs.msg import DiagnosticArray
 from geometry_msgs.msg import Twist, TwistStamped
 from nav_msgs.msg import OccupancyGrid, Odometry
 from rcl_interfaces.msg import ParameterDescriptor
 from rclpy.exceptions import ParameterException
-from rclpy.executors import ExternalShutdownException
 from rclpy.node import Node
-from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy
 from tf2_msgs.msg import TFMessage
 from visualization_msgs.msg import MarkerArray
 
+from freegait_msgs.contract import (
+    CMD_VEL,
+    COMMAND_QOS,
+    DIAGNOSTICS,
+    LATCHED_QOS,
+    LEG_STATES,
+    MARKERS,
+    ODOM,
+    REWARD,
+    STEP_COMMAND,
+    STREAM_QOS,
+    TERRAIN,
+    TF,
+    TF_QOS,
+)  # fmt: skip
 from freegait_msgs.msg import LegStates, Reward, StepCommand
+from freegait_msgs.node_main import run_node
 from freegait_sim import conversions
 from freegait_sim.hexapod import Hexapod, HexapodParams, param
 from freegait_sim.terrain import TerrainError
-
-# Commands: reliable, small depth. Latest state and the terrain: latched for late joiners.
-COMMAND_QOS = QoSProfile(depth=10, reliability=ReliabilityPolicy.RELIABLE)
-LATCHED_QOS = QoSProfile(
-    depth=1, reliability=ReliabilityPolicy.RELIABLE, durability=DurabilityPolicy.TRANSIENT_LOCAL
-)
-STREAM_QOS = QoSProfile(depth=10, reliability=ReliabilityPolicy.RELIABLE)
-TF_QOS = QoSProfile(depth=100, reliability=ReliabilityPolicy.RELIABLE)
 
 
 @dataclass(frozen=True)
@@ -79,18 +83,16 @@ class SimNode(Node):
         self.refused = {"wrong_slice": 0, "bad_cmd_vel": 0, "missed_slices": 0}
         self.pending: StepCommand | None = None
 
-        self.pub_states = self.create_publisher(LegStates, "freegait/leg_states", LATCHED_QOS)
-        self.pub_reward = self.create_publisher(Reward, "freegait/reward", STREAM_QOS)
-        self.pub_odom = self.create_publisher(Odometry, "odom", STREAM_QOS)
-        self.pub_tf = self.create_publisher(TFMessage, "tf", TF_QOS)
-        self.pub_terrain = self.create_publisher(OccupancyGrid, "freegait/terrain", LATCHED_QOS)
-        self.pub_markers = self.create_publisher(MarkerArray, "freegait/markers", STREAM_QOS)
-        self.pub_diag = self.create_publisher(DiagnosticArray, "diagnostics", STREAM_QOS)
-        self.create_subscription(
-            StepCommand, "freegait/step_command", self.on_step_command, COMMAND_QOS
-        )
+        self.pub_states = self.create_publisher(LegStates, LEG_STATES, LATCHED_QOS)
+        self.pub_reward = self.create_publisher(Reward, REWARD, STREAM_QOS)
+        self.pub_odom = self.create_publisher(Odometry, ODOM, STREAM_QOS)
+        self.pub_tf = self.create_publisher(TFMessage, TF, TF_QOS)
+        self.pub_terrain = self.create_publisher(OccupancyGrid, TERRAIN, LATCHED_QOS)
+        self.pub_markers = self.create_publisher(MarkerArray, MARKERS, STREAM_QOS)
+        self.pub_diag = self.create_publisher(DiagnosticArray, DIAGNOSTICS, STREAM_QOS)
+        self.create_subscription(StepCommand, STEP_COMMAND, self.on_step_command, COMMAND_QOS)
         twist = TwistStamped if self.config.cmd_vel_stamped else Twist
-        self.create_subscription(twist, "cmd_vel", self.on_cmd_vel, COMMAND_QOS)
+        self.create_subscription(twist, CMD_VEL, self.on_cmd_vel, COMMAND_QOS)
         if self.config.mode == "realtime":
             self.create_timer(self.config.slice_period, self.on_slice_timer)
         self.create_timer(1.0, self.publish_diagnostics)
@@ -179,24 +181,7 @@ class SimNode(Node):
 
 
 def main(args: list[str] | None = None) -> int:
-    # SIGTERM (what launchers and process managers send) stops the node like Ctrl-C: rclpy's
-    # handler chains to this one, so spin ends with KeyboardInterrupt rather than mid-callback.
-    signal.signal(signal.SIGTERM, signal.default_int_handler)
-    rclpy.init(args=args)
-    try:
-        node = SimNode()
-    except (TerrainError, ValueError, ParameterException) as exc:
-        rclpy.logging.get_logger("freegait_sim").fatal(f"cannot start: {exc}")
-        rclpy.try_shutdown()
-        return 1
-    try:
-        rclpy.spin(node)
-    except (KeyboardInterrupt, ExternalShutdownException):
-        pass
-    finally:
-        node.destroy_node()
-        rclpy.try_shutdown()
-    return 0
+    return run_node(SimNode, "freegait_sim", args, (TerrainError, ValueError, ParameterException))
 
 
 if __name__ == "__main__":

@@ -18,9 +18,17 @@ from rcl_interfaces.msg import ParameterDescriptor
 from rclpy.executors import ExternalShutdownException
 from rclpy.node import Node
 
+from freegait_msgs.contract import (
+    COMMAND_QOS,
+    LATCHED_QOS,
+    LEG_STATES,
+    ODOM,
+    REWARD,
+    STEP_COMMAND,
+    STREAM_QOS,
+)  # fmt: skip
 from freegait_msgs.msg import LegStates, Reward, StepCommand
 from freegait_msgs.robot import TRIPODS
-from freegait_sim.node import COMMAND_QOS, LATCHED_QOS, STREAM_QOS
 
 
 def tripod_up(slice_: int) -> list[bool]:
@@ -42,10 +50,10 @@ class TripodProbe(Node):
         self.first_slice: int | None = None
         self.latest: LegStates | None = None
         self.sent: set[int] = set()
-        self.pub = self.create_publisher(StepCommand, "freegait/step_command", COMMAND_QOS)
-        self.create_subscription(LegStates, "freegait/leg_states", self.on_states, LATCHED_QOS)
-        self.create_subscription(Reward, "freegait/reward", self.rewards.append, STREAM_QOS)
-        self.create_subscription(Odometry, "odom", self.on_odom, STREAM_QOS)
+        self.pub = self.create_publisher(StepCommand, STEP_COMMAND, COMMAND_QOS)
+        self.create_subscription(LegStates, LEG_STATES, self.on_states, LATCHED_QOS)
+        self.create_subscription(Reward, REWARD, self.rewards.append, STREAM_QOS)
+        self.create_subscription(Odometry, ODOM, self.on_odom, STREAM_QOS)
         # Until the sim's command subscription is matched a command would be lost: retry.
         self.create_timer(0.05, self.send)
 
@@ -97,7 +105,7 @@ def report(probe: TripodProbe) -> str:
 
 
 def main(args: list[str] | None = None) -> int:
-    signal.signal(signal.SIGTERM, signal.default_int_handler)  # as the sim node does
+    signal.signal(signal.SIGTERM, signal.default_int_handler)  # as run_node does
     rclpy.init(args=args)
     node = TripodProbe()
     deadline = time.monotonic() + 30.0 + node.slices

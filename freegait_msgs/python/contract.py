@@ -1,0 +1,30 @@
+"""The topic contract of the freegait graph (SPEC §4): topic names and QoS profiles.
+
+Every node, the tests and a future hardware driver take them from here, so the contract is written
+once. Names are relative, so namespaces and remaps work.
+"""
+
+from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy
+
+CMD_VEL = "cmd_vel"
+LEG_STATES = "freegait/leg_states"
+STEP_COMMAND = "freegait/step_command"
+REWARD = "freegait/reward"
+GAIT_STATE = "freegait/gait_state"
+RULES = "freegait/rules"
+ODOM = "odom"
+TF = "tf"
+TERRAIN = "freegait/terrain"
+MARKERS = "freegait/markers"
+DIAGNOSTICS = "diagnostics"
+
+COMMAND_QOS = QoSProfile(depth=10, reliability=ReliabilityPolicy.RELIABLE)
+"""Commands (step commands, cmd_vel): reliable, small depth."""
+LATCHED_QOS = QoSProfile(
+    depth=1, reliability=ReliabilityPolicy.RELIABLE, durability=DurabilityPolicy.TRANSIENT_LOCAL
+)
+"""Latest state for late joiners (leg states, terrain, rule snapshot)."""
+STREAM_QOS = QoSProfile(depth=10, reliability=ReliabilityPolicy.RELIABLE)
+"""Per-slice outputs (reward, odom, gait state, markers, diagnostics)."""
+TF_QOS = QoSProfile(depth=100, reliability=ReliabilityPolicy.RELIABLE)
+"""tf, as tf2's broadcasters use it."""
