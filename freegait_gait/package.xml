@@ -9,6 +9,16 @@
 
   <exec_depend>rclpy</exec_depend>
   <exec_depend>freegait_msgs</exec_depend>
+  <exec_depend>std_msgs</exec_depend>
+  <exec_depend>geometry_msgs</exec_depend>
+  <exec_depend>ament_index_python</exec_depend>
+  <exec_depend>python3-yaml</exec_depend>
+  <!-- No dependency on freegait_sim: config/graph.yaml names the robot node to launch (the sim,
+       or a hardware driver keeping the same topic contract). -->
+  <exec_depend>launch</exec_depend>
+  <exec_depend>launch_ros</exec_depend>
+
+  <test_depend>python3-pytest</test_depend>
 
   <export>
     <build_type>ament_python</build_type>

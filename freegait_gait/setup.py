@@ -1,3 +1,5 @@
+from glob import glob
+
 from setuptools import find_packages, setup
 
 package_name = "freegait_gait"
@@ -9,6 +11,8 @@ setup(
     data_files=[
         ("share/ament_index/resource_index/packages", ["resource/" + package_name]),
         ("share/" + package_name, ["package.xml"]),
+        ("share/" + package_name + "/config", glob("config/*")),
+        ("share/" + package_name + "/launch", glob("launch/*.launch.py")),
     ],
     install_requires=["setuptools"],
     zip_safe=True,
@@ -16,5 +20,12 @@ setup(
     maintainer_email="freegait@example.org",
     description="Gait node: gait state, stepping rule, CCN recovery, tripod reference (SPEC §2).",
     license="Apache-2.0",
-    entry_points={"console_scripts": []},
+    entry_points={
+        "console_scripts": [
+            "gait_node = freegait_gait.node:main",
+            "launch_graph = freegait_gait.launcher:main",
+            "heading = freegait_gait.teleop:main",
+            "status = freegait_gait.status:main",
+        ],
+    },
 )

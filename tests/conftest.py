@@ -13,8 +13,27 @@ from pathlib import Path
 
 import pytest
 import rclpy
+from diagnostic_msgs.msg import DiagnosticArray
+from geometry_msgs.msg import Twist
+from nav_msgs.msg import OccupancyGrid, Odometry
 from rclpy.context import Context
 from rclpy.executors import SingleThreadedExecutor
+from rclpy.node import Node
+
+from freegait_msgs.contract import (
+    CMD_VEL,
+    COMMAND_QOS,
+    DIAGNOSTICS,
+    GAIT_STATE,
+    LATCHED_QOS,
+    LEG_STATES,
+    ODOM,
+    REWARD,
+    STEP_COMMAND,
+    STREAM_QOS,
+    TERRAIN,
+)  # fmt: skip
+from freegait_msgs.msg import GaitState, LegStates, Reward, StepCommand
 
 TOP = Path(__file__).resolve().parent.parent
 _domains = itertools.count(100 + os.getpid() % 50 * 2)
@@ -78,3 +97,67 @@ def start(package: str, executable: str, *args: str, domain: int) -> subprocess.
         # child would inherit that: give it the default so rclpy installs its own handler.
         preexec_fn=lambda: signal.signal(signal.SIGINT, signal.SIG_DFL),
     )
+
+
+class Driver(Node):
+    """A test node speaking the graph's contract: records everything, sends what a test says."""
+
+    def __init__(self, twist=Twist, **kwargs) -> None:
+        super().__init__("test_driver", **kwargs)
+        self.states: dict[int, LegStates] = {}
+        self.rewards: dict[int, Reward] = {}
+        self.odom: dict[tuple[int, int], Odometry] = {}
+        self.counters: dict[str, int] = {}
+        self.terrain: OccupancyGrid | None = None
+        self.gait: dict[int, GaitState] = {}
+        self.commands: list[StepCommand] = []
+        self.cmd = self.create_publisher(StepCommand, STEP_COMMAND, COMMAND_QOS)
+        self.vel = self.create_publisher(twist, CMD_VEL, COMMAND_QOS)
+        self.create_subscription(LegStates, LEG_STATES, self.on_states, LATCHED_QOS)
+        self.create_subscription(Reward, REWARD, self.on_reward, STREAM_QOS)
+        self.create_subscription(Odometry, ODOM, self.on_odom, STREAM_QOS)
+        self.create_subscription(DiagnosticArray, DIAGNOSTICS, self.on_diag, STREAM_QOS)
+        self.create_subscription(OccupancyGrid, TERRAIN, self.on_terrain, LATCHED_QOS)
+        self.create_subscription(GaitState, GAIT_STATE, self.on_gait, STREAM_QOS)
+        self.create_subscription(StepCommand, STEP_COMMAND, self.commands.append, COMMAND_QOS)
+
+    def on_states(self, msg):
+        self.states[msg.slice] = msg
+
+    def on_reward(self, msg):
+        self.rewards[msg.slice] = msg
+
+    def on_odom(self, msg):
+        self.odom[(msg.header.stamp.sec, msg.header.stamp.nanosec)] = msg
+
+    def on_diag(self, msg):
+        self.counters = {kv.key: int(kv.value) for kv in msg.status[0].values}
+
+    def on_terrain(self, msg):
+        self.terrain = msg
+
+    def on_gait(self, msg):
+        self.gait[msg.slice] = msg
+
+    def ready(self) -> bool:
+        return self.cmd.get_subscription_count() > 0 and 0 in self.states
+
+    def step(self, graph, slice_, up) -> LegStates:
+        """Command slice ``slice_``; wait for its reward, its odometry and the next state."""
+        self.cmd.publish(StepCommand(slice=slice_, up=up, strategy="test"))
+        graph.spin_until(
+            lambda: (
+                slice_ + 1 in self.states
+                and slice_ in self.rewards
+                and self.odom_at(self.rewards[slice_]) is not None
+            )
+        )
+        return self.states[slice_ + 1]
+
+    def executed(self, slice_: int) -> bool:
+        """Whether the reward of ``slice_`` and its odometry arrived."""
+        return slice_ in self.rewards and self.odom_at(self.rewards[slice_]) is not None
+
+    def odom_at(self, reward: Reward) -> Odometry | None:
+        """The odometry the sim published with ``reward`` (same stamp)."""
+        return self.odom.get((reward.header.stamp.sec, reward.header.stamp.nanosec))

@@ -3,12 +3,17 @@ them, on a DDS domain of their own; a test node talks to them; they stop cleanly
 
 from __future__ import annotations
 
+import math
 import re
+import shutil
 import signal
 import subprocess
+import time
+from pathlib import Path
 
 import pytest
-from conftest import TOP, start
+from ament_index_python.packages import get_package_share_directory
+from conftest import TOP, Driver, start
 from rclpy.parameter import Parameter
 
 from freegait_sim.probe import TripodProbe
@@ -69,3 +74,65 @@ def test_bad_parameter_stops_the_node_at_start(domain_id):
     sim = start("freegait_sim", "sim_node", "--ros-args", "-p", "mode:=sometimes", domain=domain_id)
     out, _ = sim.communicate(timeout=30)
     assert sim.returncode == 1 and "mode must be lockstep or realtime" in out
+
+
+def _nodes_of(launcher: subprocess.Popen, params: str) -> list[int]:
+    """Node processes started with parameter file ``params`` (the launcher's command line holds it
+    too: left out)."""
+    out = subprocess.run(
+        ["pgrep", "-f", "--", f"--params-file {params}"], capture_output=True, text=True
+    )
+    return [int(p) for p in out.stdout.split() if int(p) != launcher.pid]
+
+
+@pytest.fixture
+def teleop_params(tmp_path):
+    """The installed teleop layer, copied to a path unique to this test (to find its processes)."""
+    share = Path(get_package_share_directory("freegait_gait"))
+    path = tmp_path / "teleop.yaml"
+    shutil.copy(share / "config" / "teleop.yaml", path)
+    return str(path)
+
+
+def test_launched_graph_walks_from_a_teleop_command_and_stops_without_orphans(graph, teleop_params):
+    launcher = start(
+        "freegait_gait", "launch_graph", "--params", teleop_params, "--grace", "5",
+        domain=graph.domain,
+    )  # fmt: skip
+    try:
+        watch = graph.add(Driver)
+        graph.spin_until(lambda: len(watch.rewards) >= 3, timeout=30)
+        assert len(_nodes_of(launcher, teleop_params)) == 2  # sim and gait, separate processes
+        heading = start("freegait_gait", "heading", "--deg", "90", domain=graph.domain)
+        out, _ = heading.communicate(timeout=30)
+        assert heading.returncode == 0, out
+        graph.spin_until(
+            lambda: any(s.heading == pytest.approx(math.pi / 2) for s in watch.states.values()),
+            timeout=10,
+        )
+        first = min(k for k, s in watch.states.items() if s.heading == pytest.approx(math.pi / 2))
+        graph.spin_until(lambda: watch.executed(first + 5), timeout=10)  # realtime: 0.1 s/slice
+        start_y = watch.odom_at(watch.rewards[first - 1]).pose.pose.position.y
+        end_y = watch.odom_at(watch.rewards[first + 5]).pose.pose.position.y
+        assert end_y - start_y == pytest.approx(
+            sum(watch.rewards[k].advance for k in range(first, first + 6))
+        )
+        assert end_y > start_y
+    finally:
+        code, out = stop(launcher)
+    assert code == 0, out
+    assert _nodes_of(launcher, teleop_params) == []
+
+
+def test_killed_launcher_leaves_no_orphans(domain_id, teleop_params):
+    launcher = start("freegait_gait", "launch_graph", "--params", teleop_params, domain=domain_id)
+    deadline = time.monotonic() + 30
+    while len(_nodes_of(launcher, teleop_params)) < 2 and time.monotonic() < deadline:
+        time.sleep(0.1)
+    assert len(_nodes_of(launcher, teleop_params)) == 2
+    launcher.kill()  # SIGKILL: the launcher cannot forward anything
+    launcher.wait(timeout=10)
+    deadline = time.monotonic() + 15
+    while _nodes_of(launcher, teleop_params) and time.monotonic() < deadline:
+        time.sleep(0.1)
+    assert _nodes_of(launcher, teleop_params) == []

@@ -6,84 +6,17 @@ import math
 
 import numpy as np
 import pytest
-from diagnostic_msgs.msg import DiagnosticArray
+from conftest import Driver
 from geometry_msgs.msg import Twist, TwistStamped, Vector3
-from nav_msgs.msg import OccupancyGrid, Odometry
-from rclpy.node import Node
 from rclpy.parameter import Parameter
 
-from freegait_msgs.contract import (
-    CMD_VEL,
-    COMMAND_QOS,
-    DIAGNOSTICS,
-    LATCHED_QOS,
-    LEG_STATES,
-    ODOM,
-    REWARD,
-    STEP_COMMAND,
-    STREAM_QOS,
-    TERRAIN,
-)  # fmt: skip
-from freegait_msgs.msg import LegStates, Reward, StepCommand
+from freegait_msgs.msg import StepCommand
 from freegait_sim.node import SimNode
 from freegait_sim.probe import TripodProbe, tripod_up
 
 
 def overrides(**params):
     return [Parameter(name, value=value) for name, value in params.items()]
-
-
-class Driver(Node):
-    """A test node speaking the sim's contract: records everything, sends what a test says."""
-
-    def __init__(self, twist=Twist, **kwargs) -> None:
-        super().__init__("test_driver", **kwargs)
-        self.states: dict[int, LegStates] = {}
-        self.rewards: dict[int, Reward] = {}
-        self.odom: dict[tuple[int, int], Odometry] = {}
-        self.counters: dict[str, int] = {}
-        self.terrain: OccupancyGrid | None = None
-        self.cmd = self.create_publisher(StepCommand, STEP_COMMAND, COMMAND_QOS)
-        self.vel = self.create_publisher(twist, CMD_VEL, COMMAND_QOS)
-        self.create_subscription(LegStates, LEG_STATES, self.on_states, LATCHED_QOS)
-        self.create_subscription(Reward, REWARD, self.on_reward, STREAM_QOS)
-        self.create_subscription(Odometry, ODOM, self.on_odom, STREAM_QOS)
-        self.create_subscription(DiagnosticArray, DIAGNOSTICS, self.on_diag, STREAM_QOS)
-        self.create_subscription(OccupancyGrid, TERRAIN, self.on_terrain, LATCHED_QOS)
-
-    def on_states(self, msg):
-        self.states[msg.slice] = msg
-
-    def on_reward(self, msg):
-        self.rewards[msg.slice] = msg
-
-    def on_odom(self, msg):
-        self.odom[(msg.header.stamp.sec, msg.header.stamp.nanosec)] = msg
-
-    def on_diag(self, msg):
-        self.counters = {kv.key: int(kv.value) for kv in msg.status[0].values}
-
-    def on_terrain(self, msg):
-        self.terrain = msg
-
-    def ready(self) -> bool:
-        return self.cmd.get_subscription_count() > 0 and 0 in self.states
-
-    def step(self, graph, slice_, up) -> LegStates:
-        """Command slice ``slice_``; wait for its reward, its odometry and the next state."""
-        self.cmd.publish(StepCommand(slice=slice_, up=up, strategy="test"))
-        graph.spin_until(
-            lambda: (
-                slice_ + 1 in self.states
-                and slice_ in self.rewards
-                and self.odom_at(self.rewards[slice_]) is not None
-            )
-        )
-        return self.states[slice_ + 1]
-
-    def odom_at(self, reward: Reward) -> Odometry | None:
-        """The odometry the sim published with ``reward`` (same stamp)."""
-        return self.odom.get((reward.header.stamp.sec, reward.header.stamp.nanosec))
 
 
 @pytest.fixture

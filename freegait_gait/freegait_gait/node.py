@@ -1,0 +1,105 @@
+"""The gait node: answers each slice's leg states with a step command (SPEC §2, §4)."""
+
+from __future__ import annotations
+
+import math
+import sys
+
+from rcl_interfaces.msg import ParameterDescriptor, SetParametersResult
+from rclpy.exceptions import ParameterException
+from rclpy.node import Node
+from rclpy.parameter import Parameter
+from std_msgs.msg import Header
+
+from freegait_gait.rules import ccn, state_string
+from freegait_gait.strategies import STRATEGIES, Decision
+from freegait_msgs.contract import (
+    COMMAND_QOS,
+    GAIT_STATE,
+    LATCHED_QOS,
+    LEG_STATES,
+    STEP_COMMAND,
+    STREAM_QOS,
+)  # fmt: skip
+from freegait_msgs.msg import GaitState, LegStates, StepCommand
+from freegait_msgs.node_main import run_node
+
+
+def gait_state_msg(msg: LegStates, decision: Decision, strategy: str) -> GaitState:
+    """A decision -> ``freegait_msgs/GaitState`` for the slice of ``msg``."""
+    virtual = decision.virtual
+    return GaitState(
+        header=Header(stamp=msg.header.stamp, frame_id=msg.header.frame_id),
+        slice=msg.slice,
+        relations=decision.relations,
+        state=state_string(decision.relations),
+        ccn=ccn(decision.relations),
+        allowed=decision.allowed,
+        virtual_relations=virtual,
+        virtual_ccn=ccn(virtual or decision.relations),
+        strategy=strategy,
+    )
+
+
+class GaitNode(Node):
+    """Hand-coded gait. See the README for topics and parameters."""
+
+    def __init__(self, **kwargs) -> None:
+        super().__init__("freegait_gait", **kwargs)
+        names = ", ".join(sorted(STRATEGIES))
+        self.declare_parameter(
+            "strategy",
+            "ccn",
+            ParameterDescriptor(description=f"Gait strategy, one of: {names}. Can change live."),
+        )
+        self.strategy = self._build(self.get_parameter("strategy").value)
+        self.add_on_set_parameters_callback(self.on_set_parameters)
+        self.last_slice: int | None = None
+        self.pub_command = self.create_publisher(StepCommand, STEP_COMMAND, COMMAND_QOS)
+        self.pub_state = self.create_publisher(GaitState, GAIT_STATE, STREAM_QOS)
+        self.create_subscription(LegStates, LEG_STATES, self.on_leg_states, LATCHED_QOS)
+        self.get_logger().info(f"up: strategy {self.strategy.name}")
+
+    @staticmethod
+    def _build(name: str):
+        if name not in STRATEGIES:
+            raise ValueError(f"unknown strategy {name!r}; known: {', '.join(sorted(STRATEGIES))}")
+        return STRATEGIES[name]()
+
+    def on_set_parameters(self, params: list[Parameter]) -> SetParametersResult:
+        for p in params:
+            if p.name == "strategy":
+                try:
+                    self.strategy = self._build(p.value)
+                except ValueError as exc:
+                    return SetParametersResult(successful=False, reason=str(exc))
+                self.get_logger().info(f"strategy changed to {p.value}")
+        return SetParametersResult(successful=True)
+
+    def on_leg_states(self, msg: LegStates) -> None:
+        if self.last_slice is not None and msg.slice == self.last_slice:
+            return  # the same state again (latched re-delivery): already answered
+        if not all(math.isfinite(m) and m >= 0.0 for m in msg.rear_margin):
+            self.get_logger().warn(
+                f"slice {msg.slice}: leg states with invalid rear margins {list(msg.rear_margin)}; "
+                "no command sent (the robot holds)",
+                throttle_duration_sec=1.0,
+            )
+            return
+        if self.last_slice is not None and msg.slice < self.last_slice:
+            self.get_logger().info(f"slice went back to {msg.slice}: new run, strategy reset")
+            self.strategy = type(self.strategy)()
+        self.last_slice = msg.slice
+        decision = self.strategy.decide(msg.slice, msg.lifted, msg.rear_margin)
+        command = StepCommand(slice=msg.slice, up=decision.up, strategy=self.strategy.name)
+        command.header.stamp = self.get_clock().now().to_msg()
+        self.pub_command.publish(command)
+        self.pub_state.publish(gait_state_msg(msg, decision, self.strategy.name))
+
+
+def main(args: list[str] | None = None) -> int:
+    return run_node(GaitNode, "freegait_gait", args, (ValueError, ParameterException))
+
+
+if __name__ == "__main__":
+    sys.exit(main())

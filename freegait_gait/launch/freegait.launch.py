@@ -1,0 +1,45 @@
+"""ros2 launch freegait_gait freegait.launch.py [extra_params:=FILE]
+
+Starts the nodes listed in config/graph.yaml, each with its parameter file and, when given, an
+extra parameter file layered on top (e.g. config/teleop.yaml). launch_graph starts the same graph
+where ros2 launch is not installed.
+"""
+
+import os
+
+import yaml
+from ament_index_python.packages import get_package_share_directory
+from launch import LaunchDescription
+from launch.actions import DeclareLaunchArgument, OpaqueFunction
+from launch.substitutions import LaunchConfiguration
+from launch_ros.actions import Node
+
+
+def _nodes(context):
+    share = get_package_share_directory("freegait_gait")
+    with open(os.path.join(share, "config", "graph.yaml")) as f:
+        graph = yaml.safe_load(f)
+    extra = LaunchConfiguration("extra_params").perform(context)
+    nodes = []
+    for entry in graph["nodes"]:
+        params = [os.path.join(get_package_share_directory(entry["package"]), entry["parameters"])]
+        nodes.append(
+            Node(
+                package=entry["package"],
+                executable=entry["executable"],
+                parameters=params + ([extra] if extra else []),
+                output="screen",
+            )
+        )
+    return nodes
+
+
+def generate_launch_description():
+    return LaunchDescription(
+        [
+            DeclareLaunchArgument(
+                "extra_params", default_value="", description="parameter file layered on top"
+            ),
+            OpaqueFunction(function=_nodes),
+        ]
+    )

@@ -1,0 +1,88 @@
+"""The walking graph over DDS: the real sim and gait nodes, a teleop-like test node."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+from conftest import Driver
+from geometry_msgs.msg import Twist, Vector3
+from rclpy.parameter import Parameter
+from rclpy.qos import QoSProfile
+
+from freegait_gait.node import GaitNode
+from freegait_msgs.contract import LATCHED_QOS, LEG_STATES
+from freegait_msgs.msg import LegStates
+from freegait_msgs.robot import is_stable
+from freegait_sim.node import SimNode
+
+
+def heading_twist(deg: float) -> Twist:
+    rad = math.radians(deg)
+    return Twist(linear=Vector3(x=0.1 * math.cos(rad), y=0.1 * math.sin(rad)))
+
+
+def test_odometry_follows_teleop_heading_changes(graph):
+    graph.add(SimNode, parameter_overrides=[Parameter("initial_posture", value="random")])
+    graph.add(GaitNode)
+    teleop = graph.add(Driver)
+    graph.spin_until(lambda: teleop.vel.get_subscription_count() > 0 and teleop.states)
+    for deg in (90.0, -135.0, 10.0):
+        teleop.vel.publish(heading_twist(deg))
+        target = math.radians(deg)
+        graph.spin_until(
+            lambda t=target: any(
+                s.heading == pytest.approx(t) for s in list(teleop.states.values())[-3:]
+            )
+        )
+        first = min(k for k, s in teleop.states.items() if s.heading == pytest.approx(target))
+        graph.spin_until(lambda f=first: teleop.executed(f + 39))
+        # from the first slice with the new heading on, the body moves along it, slice by slice
+        start = teleop.odom_at(teleop.rewards[first - 1]).pose.pose.position
+        end = teleop.odom_at(teleop.rewards[first + 39]).pose.pose.position
+        travelled = np.array([end.x - start.x, end.y - start.y])
+        advance = sum(teleop.rewards[k].advance for k in range(first, first + 40))
+        assert advance > 40 * 0.02  # keeps walking at a tripod-like pace
+        assert travelled == pytest.approx(advance * np.array([math.cos(target), math.sin(target)]))
+    # the gait node reported every decision it made, each obeying the stability rule
+    assert all(is_stable(s.lifted) for s in teleop.states.values())
+    assert {g.strategy for g in teleop.gait.values()} == {"ccn"}
+
+
+def test_strategy_changes_while_running_and_unknown_names_are_refused(graph):
+    graph.add(SimNode)
+    gait = graph.add(GaitNode)
+    watch = graph.add(Driver)
+    graph.spin_until(lambda: len(watch.gait) > 5)
+    result = gait.set_parameters([Parameter("strategy", value="no_such_gait")])[0]
+    assert not result.successful and "unknown strategy" in result.reason
+    assert gait.get_parameter("strategy").value == "ccn"
+    assert gait.set_parameters([Parameter("strategy", value="tripod")])[0].successful
+    switched = max(watch.gait) + 1
+    graph.spin_until(lambda: switched + 10 in watch.gait)
+    later = [watch.gait[k] for k in range(switched + 1, switched + 10)]
+    assert {g.strategy for g in later} == {"tripod"}
+    for g in later:  # the tripod: {1, 4, 5} on even slices, {2, 3, 6} on odd ones
+        assert list(g.allowed) == [
+            leg in ((1, 4, 5), (2, 3, 6))[g.slice % 2] for leg in range(1, 7)
+        ]
+
+
+def test_gait_node_refuses_invalid_leg_states(graph):
+    graph.add(GaitNode)
+    fake_sim = graph.add(Driver)  # publishes leg states itself and records the commands
+    # depth 10 (not the contract's 1): every state must reach the gait node, none overwritten
+    qos = QoSProfile(
+        depth=10, reliability=LATCHED_QOS.reliability, durability=LATCHED_QOS.durability
+    )
+    pub = fake_sim.create_publisher(LegStates, LEG_STATES, qos)
+    graph.spin_until(lambda: pub.get_subscription_count() > 0)
+    margins = [0.01, 0.02, 0.03, 0.04, 0.05, 0.06]
+    for slice_, bad in enumerate((math.nan, math.inf, -0.01)):
+        pub.publish(LegStates(slice=slice_, rear_margin=[bad, *margins[1:]]))
+    pub.publish(LegStates(slice=3, rear_margin=margins))
+    graph.spin_until(lambda: fake_sim.commands)
+    graph.spin_until(lambda: 3 in fake_sim.gait)
+    assert [c.slice for c in fake_sim.commands] == [3]
+    assert sorted(fake_sim.gait) == [3]
