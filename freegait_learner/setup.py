@@ -14,7 +14,12 @@ setup(
     zip_safe=True,
     maintainer="freegait developers",
     maintainer_email="freegait@example.org",
-    description="Partial-rule reinforcement learner node (SPEC §3).",
+    description="Partial-rule learner (SPEC §3) and the paper's experiment (SPEC §5).",
     license="Apache-2.0",
-    entry_points={"console_scripts": []},
+    entry_points={
+        "console_scripts": [
+            "compare_gaits = freegait_learner.compare:main",
+            "step_diagram = freegait_learner.diagram:main",
+        ],
+    },
 )

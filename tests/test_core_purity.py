@@ -11,6 +11,7 @@ CORE_MODULES = [
     "freegait_sim.terrain",
     "freegait_gait.rules",
     "freegait_gait.strategies",
+    "freegait_learner.experiment",
 ]
 
 

@@ -1,1 +1,1 @@
-"""Partial-rule reinforcement learner node (SPEC §3)."""
+"""Partial-rule learner (SPEC §3) and the paper's experiment harness (SPEC §5)."""

@@ -1,0 +1,85 @@
+"""The paper's experiment harness (SPEC §5) on the cores, in-process and seeded: a gait strategy
+walks the simulated hexapod through a scenario; the trace records what happened, slice by slice.
+
+Pure Python + numpy (no ROS): the same loop the nodes run over topics, without the transport, so
+10 seeds x several strategies take seconds.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from freegait_gait.rules import ccn
+from freegait_gait.strategies import STRATEGIES
+from freegait_sim.hexapod import Hexapod, HexapodParams
+
+SCENARIOS: dict[str, HexapodParams] = {
+    # SPEC §5: frequent random heading changes (Fig. 1), flat ground, random initial posture
+    "headings": HexapodParams(initial_posture="random", heading_mean_slices=20.0),
+    # the same with scarce footholds: a seeded random hole map (hole_fraction default 0.3)
+    "scarce": HexapodParams(initial_posture="random", heading_mean_slices=20.0, terrain="random"),
+    # the tripod's reference: a straight line on flat ground
+    "straight": HexapodParams(initial_posture="random"),
+}
+
+
+@dataclass(frozen=True)
+class Trace:
+    """One run, slice by slice (index = slice).
+
+    Attributes:
+        advance: shape (T,), reward of each slice [m].
+        blocked: shape (T,), a rear border cut the advance.
+        ccn: shape (T,), CCN of the real gait state the strategy saw.
+        up: shape (T, 6), legs commanded up.
+        lifted: shape (T, 6), legs in the air at the start of the slice.
+        feet: shape (T, 6, 2), foot positions at the start of the slice, body frame [m].
+        heading: shape (T,), heading of the slice [rad].
+        position: shape (T + 1, 2), body position before each slice and after the last [m].
+        relations: the real gait state of each slice.
+    """
+
+    advance: np.ndarray
+    blocked: np.ndarray
+    ccn: np.ndarray
+    up: np.ndarray
+    lifted: np.ndarray
+    feet: np.ndarray
+    heading: np.ndarray
+    position: np.ndarray
+    relations: list[str]
+
+
+def run(
+    strategy: str,
+    params: HexapodParams,
+    seed: int,
+    slices: int,
+    feet_offsets: np.ndarray | None = None,
+) -> Trace:
+    """Walk ``slices`` slices with ``strategy`` (a name of ``STRATEGIES``) from ``reset(seed)``."""
+    hexapod = Hexapod(params)
+    options = None if feet_offsets is None else {"feet_offsets": feet_offsets}
+    state, _ = hexapod.reset(seed=seed, options=options)
+    decider = STRATEGIES[strategy]()
+    rows = []
+    positions = [hexapod.position]
+    for _ in range(slices):
+        decision = decider.decide(state.slice, state.lifted, state.rear_margin)
+        next_state, reward, _, _, info = hexapod.step(decision.up)
+        rows.append((reward, info["blocked"], decision, state))
+        positions.append(hexapod.position)
+        state = next_state
+    return Trace(
+        advance=np.array([r[0] for r in rows]),
+        blocked=np.array([r[1] for r in rows]),
+        ccn=np.array([ccn(r[2].relations) for r in rows]),
+        up=np.array([r[2].up for r in rows]),
+        lifted=np.array([r[3].lifted for r in rows]),
+        feet=np.array([r[3].feet for r in rows]),
+        heading=np.array([r[3].heading for r in rows]),
+        position=np.array(positions),
+        relations=[r[2].relations for r in rows],
+    )

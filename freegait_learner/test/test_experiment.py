@@ -1,0 +1,60 @@
+"""The experiment harness, the comparison report and the step diagram."""
+
+import numpy as np
+import pytest
+
+from freegait_learner.compare import paired, table
+from freegait_learner.diagram import FIG2_OFFSETS
+from freegait_learner.diagram import main as diagram_main
+from freegait_learner.experiment import SCENARIOS, run
+
+
+def test_fig2_posture_basic_steps_3_and_6_first():
+    # The paper: from 1>2<4<6>5<3>1 the hand-coded strategy "starts to walk raising legs 3 and 6"
+    trace = run("basic", SCENARIOS["straight"], 0, 4, FIG2_OFFSETS)
+    assert trace.relations[0] == "><<><>"
+    assert [i + 1 for i in np.flatnonzero(trace.up[0])] == [3, 6]
+    # ... and reaches the tripod within a few slices
+    assert [sorted(i + 1 for i in np.flatnonzero(u)) for u in trace.up[1:]] == [
+        [1, 4, 5], [2, 3, 6], [1, 4, 5],
+    ]  # fmt: skip
+
+
+def test_trace_is_consistent_with_the_body_motion():
+    trace = run("ccn", SCENARIOS["headings"], 4, 300)
+    steps = np.diff(trace.position, axis=0)
+    along = np.stack([np.cos(trace.heading), np.sin(trace.heading)], axis=1)
+    assert steps == pytest.approx(trace.advance[:, None] * along, abs=1e-12)
+    assert trace.up.shape == (300, 6) and trace.feet.shape == (300, 6, 2)
+
+
+def test_table_and_paired_difference_by_hand():
+    results = {
+        ("headings", "basic"): {
+            "advance": np.array([0.040, 0.020]),
+            "marginal": np.array([0.1, 0.3]),
+            "blocked": np.array([0.0, 0.1]),
+        },
+        ("headings", "ccn"): {
+            "advance": np.array([0.041, 0.040]),
+            "marginal": np.array([0.0, 0.0]),
+            "blocked": np.array([0.0, 0.0]),
+        },
+    }
+    rows = table(results)
+    # basic: mean 30 mm, sd 10 mm; marginal (0.1 + 0.3) / 2 = 20%; blocked 5%
+    assert rows[2] == "| headings | basic | 30.00 ± 10.00 | 20.00 – 40.00 | 20.0% | 5.0% |"
+    assert rows[3] == "| headings | ccn | 40.50 ± 0.50 | 40.00 – 41.00 | 0.0% | 0.0% |"
+    # differences 1 and 20 mm: mean 10.5, sd 9.5
+    assert paired(results, "headings", "ccn", "basic") == (
+        "headings: ccn - basic = +10.50 ± 9.50 mm/slice (min +1.00); ccn >= basic on 2/2 seeds"
+    )
+
+
+def test_step_diagram_writes_a_png(tmp_path):
+    out = tmp_path / "fig2.png"
+    assert (
+        diagram_main(["--strategies", "basic", "tripod", "--slices", "3", "--out", str(out)]) == 0
+    )
+    data = out.read_bytes()
+    assert data[:8] == b"\x89PNG\r\n\x1a\n" and len(data) > 20_000
