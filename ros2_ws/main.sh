@@ -1,15 +1,32 @@
 #!/usr/bin/env bash
-# The main job of the README, at this stage of the project: the simulated hexapod node and the
-# tripod probe as two processes over DDS, in lockstep; prints the advance per slice, the sum of
-# rewards and the odometry. SLICES (default 40) sets the run length, ROS_DOMAIN_ID the domain.
+# The main job of the README, at this stage of the project (the learner comes next):
+#   1. the tripod reference through the sim node over DDS (sim_node and tripod_probe, two
+#      processes, lockstep): advance per slice, sum of rewards, odometry;
+#   2. the hand-coded strategies on the paper's scenarios, 10 seeds each (compare_gaits),
+#      written to out/compare.md;
+#   3. the step sequence diagram of Fig. 2 (step_diagram), written to out/step_diagram.png.
+# SLICES (default 40) sets the length of run 1, ROS_DOMAIN_ID its DDS domain.
 set -euo pipefail
 ws="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
 top="$(dirname "$ws")"
+out="$top/out"
 bash "$ws/setup.sh"
+mkdir -p "$out"
 export ROS_DOMAIN_ID="${ROS_DOMAIN_ID:-42}"
+
+echo "== 1. tripod on a straight flat line, through the sim node over topics"
 "$ws/run" freegait_sim sim_node --ros-args --params-file "$top/freegait_sim/config/sim.yaml" &
 sim=$!
 # A background job of a non-interactive shell ignores SIGINT: stop the sim with SIGTERM, which
 # the node treats as Ctrl-C, and wait so that no process outlives this script.
 trap 'kill -TERM "$sim" 2>/dev/null || true; wait "$sim" || true' EXIT
 "$ws/run" freegait_sim tripod_probe --ros-args -p "slices:=${SLICES:-40}"
+kill -TERM "$sim"
+wait "$sim"
+trap - EXIT
+
+echo "== 2. basic, ccn and tripod on the paper's scenarios (out/compare.md)"
+"$ws/run" freegait_learner compare_gaits --per-seed | tee "$out/compare.md"
+
+echo "== 3. step sequence diagram from the posture of Fig. 2"
+"$ws/run" freegait_learner step_diagram --strategies basic ccn tripod --out "$out/step_diagram.png"

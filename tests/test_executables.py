@@ -4,6 +4,7 @@ them, on a DDS domain of their own; a test node talks to them; they stop cleanly
 from __future__ import annotations
 
 import math
+import os
 import re
 import shutil
 import signal
@@ -121,18 +122,23 @@ def test_launched_graph_walks_from_a_teleop_command_and_stops_without_orphans(gr
     finally:
         code, out = stop(launcher)
     assert code == 0, out
-    assert _nodes_of(launcher, teleop_params) == []
+    assert _nodes_of(launcher, teleop_params) == []  # stopped with it, not orphaned
 
 
 def test_killed_launcher_leaves_no_orphans(domain_id, teleop_params):
     launcher = start("freegait_gait", "launch_graph", "--params", teleop_params, domain=domain_id)
-    deadline = time.monotonic() + 30
-    while len(_nodes_of(launcher, teleop_params)) < 2 and time.monotonic() < deadline:
-        time.sleep(0.1)
-    assert len(_nodes_of(launcher, teleop_params)) == 2
-    launcher.kill()  # SIGKILL: the launcher cannot forward anything
-    launcher.wait(timeout=10)
-    deadline = time.monotonic() + 15
-    while _nodes_of(launcher, teleop_params) and time.monotonic() < deadline:
-        time.sleep(0.1)
-    assert _nodes_of(launcher, teleop_params) == []
+    try:
+        deadline = time.monotonic() + 30
+        while len(_nodes_of(launcher, teleop_params)) < 2 and time.monotonic() < deadline:
+            time.sleep(0.1)
+        assert len(_nodes_of(launcher, teleop_params)) == 2
+        launcher.kill()  # SIGKILL: the launcher cannot forward anything
+        launcher.wait(timeout=10)
+        deadline = time.monotonic() + 15
+        while _nodes_of(launcher, teleop_params) and time.monotonic() < deadline:
+            time.sleep(0.1)
+        assert _nodes_of(launcher, teleop_params) == []
+    finally:  # whatever failed, leave nothing running for the next tests
+        launcher.kill()
+        for pid in _nodes_of(launcher, teleop_params):
+            os.kill(pid, signal.SIGKILL)

@@ -74,6 +74,9 @@ def main(argv: list[str] | None = None) -> int:
         help="graph description (default: the installed config/graph.yaml)",
     )
     parser.add_argument("--grace", type=float, default=5.0, help="seconds between stop signals")
+    parser.add_argument(
+        "--status", action="store_true", help="also run the live status line (status executable)"
+    )
     args = parser.parse_args(argv)
 
     env = dict(os.environ)
@@ -87,10 +90,11 @@ def main(argv: list[str] | None = None) -> int:
 
     signal.signal(signal.SIGINT, request_stop)
     signal.signal(signal.SIGTERM, request_stop)
-    procs = [
-        subprocess.Popen(cmd, env=env, preexec_fn=_child_setup)
-        for cmd in commands(args.graph, args.params)
-    ]
+    cmds = commands(args.graph, args.params)
+    if args.status:
+        prefix = Path(get_package_prefix("freegait_gait"))
+        cmds.append([str(prefix / "lib" / "freegait_gait" / "status")])
+    procs = [subprocess.Popen(cmd, env=env, preexec_fn=_child_setup) for cmd in cmds]
     code = 0
     try:
         while not stopping:

@@ -9,15 +9,21 @@ from __future__ import annotations
 
 import argparse
 import sys
+from dataclasses import replace
 
 import numpy as np
 
 from freegait_learner.experiment import SCENARIOS, run
 
 
-def measure(strategy: str, scenario: str, seeds: range, slices: int) -> dict[str, np.ndarray]:
+def measure(
+    strategy: str, scenario: str, seeds: range, slices: int, hole_fraction: float | None = None
+) -> dict[str, np.ndarray]:
     """Per-seed metrics: advance [m/slice], marginal share, blocked share."""
-    traces = [run(strategy, SCENARIOS[scenario], seed, slices) for seed in seeds]
+    params = SCENARIOS[scenario]
+    if hole_fraction is not None:
+        params = replace(params, hole_fraction=hole_fraction)
+    traces = [run(strategy, params, seed, slices) for seed in seeds]
     return {
         "advance": np.array([t.advance.mean() for t in traces]),
         "marginal": np.array([(t.ccn != 3).mean() for t in traces]),
@@ -55,16 +61,30 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--seeds", type=int, default=10)
     parser.add_argument("--slices", type=int, default=5000)
     parser.add_argument("--strategies", nargs="+", default=["basic", "ccn", "tripod"])
-    parser.add_argument("--scenarios", nargs="+", default=["headings", "scarce"], choices=SCENARIOS)
+    parser.add_argument(
+        "--scenarios", nargs="+", default=["headings", "scarce", "straight"], choices=SCENARIOS
+    )
+    parser.add_argument(
+        "--hole-fraction", type=float, help="share of holes of random terrains (default 0.3)"
+    )
+    parser.add_argument("--per-seed", action="store_true", help="also print every seed's numbers")
     args = parser.parse_args(argv)
     seeds = range(args.seeds)
     results = {
-        (scenario, strategy): measure(strategy, scenario, seeds, args.slices)
+        (scenario, strategy): measure(strategy, scenario, seeds, args.slices, args.hole_fraction)
         for scenario in args.scenarios
         for strategy in args.strategies
     }
     print(f"{args.seeds} seeds x {args.slices} slices per run\n")
     print("\n".join(table(results)))
+    if args.per_seed:
+        print()
+        for (scenario, strategy), m in results.items():
+            cells = ", ".join(
+                f"{a * 1000:.1f} ({c:.0%})"
+                for a, c in zip(m["advance"], m["marginal"], strict=True)
+            )
+            print(f"{scenario} {strategy}: mm/slice (marginal) by seed: {cells}")
     if {"basic", "ccn"} <= set(args.strategies):
         print()
         for scenario in args.scenarios:
