@@ -20,6 +20,7 @@ setup(
         "console_scripts": [
             "compare_gaits = freegait_learner.compare:main",
             "step_diagram = freegait_learner.diagram:main",
+            "learning_curve = freegait_learner.learning_curve:main",
         ],
     },
 )

@@ -12,6 +12,9 @@ CORE_MODULES = [
     "freegait_gait.rules",
     "freegait_gait.strategies",
     "freegait_learner.experiment",
+    "freegait_learner.partial_rules",
+    "freegait_learner.qlearning",
+    "freegait_learner.rulefile",
 ]
 
 

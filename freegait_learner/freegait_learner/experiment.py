@@ -83,3 +83,31 @@ def run(
         position=np.array(positions),
         relations=[r[2].relations for r in rows],
     )
+
+
+def learners() -> dict[str, type]:
+    """The learning agents by name (imported here so the harness stays the one place)."""
+    from freegait_learner.partial_rules import PartialRuleLearner
+    from freegait_learner.qlearning import QLearner
+
+    return {"partial_rules": PartialRuleLearner, "q_learning": QLearner}
+
+
+def learn(agent: str, params: HexapodParams, seed: int, slices: int) -> np.ndarray:
+    """Learn online from scratch for ``slices`` slices; the reward of each slice [m], shape (T,).
+
+    Acting and learning draw from two generators seeded from ``seed``, so a run is repeatable."""
+    from freegait_learner.partial_rules import ACTIONS, features, up_list
+
+    hexapod = Hexapod(params)
+    state, _ = hexapod.reset(seed=seed)
+    learner = learners()[agent]()
+    act_rng, learn_rng = np.random.default_rng([seed, 1]), np.random.default_rng([seed, 2])
+    situation = features(state.lifted, state.rear_margin)
+    rewards = np.empty(slices)
+    for k in range(slices):
+        action = learner.act(situation, act_rng)
+        state, rewards[k], _, _, _ = hexapod.step(up_list(ACTIONS[action]))
+        situation = features(state.lifted, state.rear_margin)
+        learner.learn(rewards[k], situation, learn_rng)
+    return rewards

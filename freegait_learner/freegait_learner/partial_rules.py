@@ -1,0 +1,324 @@
+"""The partial-rule reinforcement-learning algorithm (SPEC §3; Porta & Celaya, JAIR 23, 2005).
+
+Pure Python + numpy, readable top to bottom: situation features, the rule set (packed bit masks in
+numpy arrays), action evaluation, statistics update, rule creation and elimination.
+
+Situation: 12 binary features, two per leg (bit ``2*(leg-1)``: the leg is lifted; bit
+``2*(leg-1)+1``: the leg is nearer to its rear border than its clockwise neighbour).
+Actions: the 18 sets of legs up with no two neighbours (bit ``leg-1`` set = up).
+A rule (view, command) is active when ``situation & view_mask == view_values`` and in accordance
+with an action when ``action & command_mask == command_values``.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from dataclasses import dataclass, field, fields
+
+import numpy as np
+
+from freegait_gait.rules import relations
+from freegait_msgs.robot import CIRCUIT, STABLE_UP_MASKS
+
+ACTIONS = np.array(STABLE_UP_MASKS, dtype=np.int64)
+"""The 18 valid actions as 6-bit up masks."""
+
+
+def _param(default, doc: str):
+    return field(default=default, metadata={"doc": doc})
+
+
+@dataclass(frozen=True)
+class PartialRuleParams:
+    """Parameters of the learner; each ``doc`` says where the default comes from."""
+
+    gamma: float = _param(0.9, "Discount factor gamma [1] (our choice).")
+    alpha: float = _param(
+        0.05, "Floor of the learning rate m = max(alpha, 1/(i+1)) [1] (our choice)."
+    )
+    beta: float = _param(0.8, "Maximum confidence beta < 1 [1] (JAIR's figure).")
+    eta: float = _param(7.0, "Confidence index at which the confidence reaches beta (JAIR).")
+    tau: int = _param(5, "At most tau new rules per slice (our choice; JAIR names the bound).")
+    mu: int = _param(1000, "Cap on the number of rules mu (our choice).")
+    redundancy: float = _param(
+        0.01,
+        "A rule is redundant when a more general rule's value is within this [m] and its error "
+        "is not larger (our choice of the test JAIR leaves open).",
+    )
+    initial_error: float = _param(
+        0.05,
+        "Error e of a rule before its first update [m] (our choice: about the largest reward, so "
+        "that the first intervals explore).",
+    )
+
+
+def features(lifted: Sequence[bool], rear_margin: Sequence[float]) -> int:
+    """The 12-bit situation (SPEC §3) of a slice's leg states."""
+    rels = relations(rear_margin)
+    s = 0
+    for k, leg in enumerate(CIRCUIT):
+        if lifted[leg - 1]:
+            s |= 1 << (2 * (leg - 1))
+        if rels[k] == ">":  # leg is nearer its border than its clockwise neighbour CIRCUIT[k+1]
+            s |= 1 << (2 * (leg - 1) + 1)
+    return s
+
+
+def up_list(action: int) -> list[bool]:
+    """An action mask -> 6 booleans, index = leg - 1."""
+    return [bool(action >> i & 1) for i in range(6)]
+
+
+def confidence(i: np.ndarray, beta: float, eta: float) -> np.ndarray:
+    """c = f(i): smoothstep from 0 at i = 0 to beta at i = eta, then beta (JAIR: sigmoid-like,
+    non-decreasing, in [0, beta])."""
+    x = np.clip(np.asarray(i, dtype=np.float64) / eta, 0.0, 1.0)
+    return beta * x * x * (3.0 - 2.0 * x)
+
+
+@dataclass
+class RuleSet:
+    """Rules as parallel arrays (row 0 is the empty rule; rows ``< n_initial`` are initial)."""
+
+    view_mask: np.ndarray
+    view_values: np.ndarray
+    command_mask: np.ndarray
+    command_values: np.ndarray
+    q: np.ndarray
+    e: np.ndarray
+    i: np.ndarray
+    updates: np.ndarray
+    ids: np.ndarray
+    n_initial: int
+    next_id: int
+
+    ARRAYS = ("view_mask", "view_values", "command_mask", "command_values", "q", "e", "i",
+              "updates", "ids")  # fmt: skip
+
+    @classmethod
+    def initial(cls, initial_error: float) -> RuleSet:
+        """The empty rule, every one-literal view (24) and every one-leg command (12)."""
+        rows = [(0, 0, 0, 0)]
+        rows += [(1 << f, v << f, 0, 0) for f in range(12) for v in (0, 1)]
+        rows += [(0, 0, 1 << leg, v << leg) for leg in range(6) for v in (0, 1)]
+        a = np.array(rows, dtype=np.int64)
+        n = len(rows)
+        return cls(
+            view_mask=a[:, 0], view_values=a[:, 1], command_mask=a[:, 2], command_values=a[:, 3],
+            q=np.zeros(n), e=np.full(n, initial_error), i=np.zeros(n, dtype=np.int64),
+            updates=np.zeros(n, dtype=np.int64), ids=np.arange(n, dtype=np.int64),
+            n_initial=n, next_id=n,
+        )  # fmt: skip
+
+    def __len__(self) -> int:
+        return len(self.q)
+
+    def active(self, situation: int) -> np.ndarray:
+        """shape (N,): rules whose view holds in ``situation``."""
+        return (situation & self.view_mask) == self.view_values
+
+    def accordance(self) -> np.ndarray:
+        """shape (N, 18): rule r's command is part of action a."""
+        return (ACTIONS[None, :] & self.command_mask[:, None]) == self.command_values[:, None]
+
+    def blended_error(self, params: PartialRuleParams) -> np.ndarray:
+        """epsilon = e c + e_empty (1 - c), shape (N,)."""
+        c = confidence(self.i, params.beta, params.eta)
+        return self.e * c + self.e[0] * (1.0 - c)
+
+    def find(self, vm: int, vv: int, cm: int, cv: int) -> bool:
+        """Whether a rule with this view and command exists."""
+        return bool(
+            np.any(
+                (self.view_mask == vm) & (self.view_values == vv)
+                & (self.command_mask == cm) & (self.command_values == cv)
+            )
+        )  # fmt: skip
+
+    def append(self, rows: list[tuple[int, int, int, int, float, float]]) -> None:
+        """Add rules (view mask, view values, command mask, command values, q, e)."""
+        a = np.array(rows, dtype=np.float64)
+        n = len(rows)
+        ints = a[:, :4].astype(np.int64)
+        self.view_mask = np.concatenate([self.view_mask, ints[:, 0]])
+        self.view_values = np.concatenate([self.view_values, ints[:, 1]])
+        self.command_mask = np.concatenate([self.command_mask, ints[:, 2]])
+        self.command_values = np.concatenate([self.command_values, ints[:, 3]])
+        self.q = np.concatenate([self.q, a[:, 4]])
+        self.e = np.concatenate([self.e, a[:, 5]])
+        self.i = np.concatenate([self.i, np.zeros(n, dtype=np.int64)])
+        self.updates = np.concatenate([self.updates, np.zeros(n, dtype=np.int64)])
+        self.ids = np.concatenate([self.ids, np.arange(self.next_id, self.next_id + n)])
+        self.next_id += n
+
+    def remove(self, rows: np.ndarray) -> None:
+        """Drop the rules at ``rows`` (never initial ones)."""
+        assert np.all(rows >= self.n_initial), "initial rules are never removed"
+        keep = np.ones(len(self), dtype=bool)
+        keep[rows] = False
+        for name in self.ARRAYS:
+            setattr(self, name, getattr(self, name)[keep])
+
+
+@dataclass(frozen=True)
+class Evaluation:
+    """What ``evaluate`` saw in one situation.
+
+    Attributes:
+        winners: shape (18,), row of the winning rule for each action.
+        guesses: shape (18,), the sampled guess of each action.
+        action: index into ``ACTIONS`` of the executed action (largest guess).
+    """
+
+    winners: np.ndarray
+    guesses: np.ndarray
+    action: int
+
+
+def winners(rules: RuleSet, situation: int, params: PartialRuleParams) -> np.ndarray:
+    """shape (18,): the most relevant active rule in accordance with each action (ties: the
+    lowest row, i.e. the oldest rule). The empty rule is always a candidate."""
+    relevance = 1.0 / (1.0 + rules.blended_error(params))
+    ok = rules.active(situation)[:, None] & rules.accordance()
+    return np.argmax(np.where(ok, relevance[:, None], -np.inf), axis=0)
+
+
+def evaluate(
+    rules: RuleSet, situation: int, params: PartialRuleParams, rng: np.random.Generator
+) -> Evaluation:
+    """Winner-take-all evaluation with interval sampling (SPEC §3): exploration comes from the
+    intervals [q - 2 eps, q + 2 eps] alone."""
+    w = winners(rules, situation, params)
+    eps = rules.blended_error(params)[w]
+    guesses = rules.q[w] + rng.uniform(-2.0, 2.0, size=len(w)) * eps
+    return Evaluation(winners=w, guesses=guesses, action=int(np.argmax(guesses)))
+
+
+class PartialRuleLearner:
+    """Online learner: ``act`` on a situation, then ``learn`` from the reward and the next one."""
+
+    def __init__(self, params: PartialRuleParams | None = None, rules: RuleSet | None = None):
+        self.params = params or PartialRuleParams()
+        self.rules = rules if rules is not None else RuleSet.initial(self.params.initial_error)
+        self._last: tuple[int, int] | None = None  # (situation, action index)
+        self.created_ids: list[int] = []
+        self.removed_ids: list[int] = []
+        self.updated_ids: list[int] = []
+
+    def act(self, situation: int, rng: np.random.Generator) -> int:
+        """Choose the action (index into ``ACTIONS``) for ``situation``; remember it for learn."""
+        ev = evaluate(self.rules, situation, self.params, rng)
+        self._last = (situation, ev.action)
+        return ev.action
+
+    def observe(self, situation: int, action: int) -> None:
+        """Record the situation and the action executed (when another component chose it)."""
+        self._last = (situation, action)
+
+    def learn(self, reward: float, next_situation: int, rng: np.random.Generator) -> None:
+        """Update the statistics of the rules that predicted the executed action, then create
+        and eliminate rules (SPEC §3)."""
+        if self._last is None:
+            raise RuntimeError("learn() before act() or observe()")
+        p, r = self.params, self.rules
+        situation, action = self._last
+        self.created_ids, self.removed_ids = [], []
+        prediction_row = winners(r, situation, p)[action]
+        prediction = r.q[prediction_row]
+        # target q* = r + gamma v(s'), v(s') the best winner value in the new situation
+        target = reward + p.gamma * float(np.max(r.q[winners(r, next_situation, p)]))
+        rows = np.flatnonzero(r.active(situation) & r.accordance()[:, action])
+        eps = r.blended_error(p)[rows]
+        q_old = r.q[rows]
+        error = np.abs(target - q_old)
+        m = np.maximum(p.alpha, 1.0 / (r.updates[rows] + 1.0))
+        r.q[rows] = q_old + m * (target - q_old)
+        r.e[rows] = r.e[rows] + m * (error - r.e[rows])
+        inside = error <= 2.0 * eps
+        r.i[rows] = np.where(inside, r.i[rows] + 1, np.maximum(r.i[rows] - 1, 0))
+        r.updates[rows] += 1
+        self.updated_ids = r.ids[rows].tolist()
+        if abs(target - prediction) > r.e[0]:
+            self._create(rows, error, target, rng)
+        if len(r) > p.mu:
+            self._eliminate()
+
+    def _create(
+        self, rows: np.ndarray, error: np.ndarray, target: float, rng: np.random.Generator
+    ) -> None:
+        """Up to tau new rules, each joining the view and command of two rules just updated;
+        pairs whose prediction was nearest the target are the likeliest."""
+        r, p = self.rules, self.params
+        if len(rows) < 2:
+            return
+        weight = 1.0 / (error + 1e-6)
+        weight /= weight.sum()
+        new: list[tuple[int, int, int, int, float, float]] = []
+        for _ in range(4 * p.tau):
+            if len(new) == p.tau:
+                break
+            a, b = rng.choice(rows, size=2, replace=False, p=weight)
+            vm, vv = r.view_mask[a] | r.view_mask[b], r.view_values[a] | r.view_values[b]
+            cm, cv = (
+                r.command_mask[a] | r.command_mask[b],
+                r.command_values[a] | r.command_values[b],
+            )
+            key = (int(vm), int(vv), int(cm), int(cv))
+            if r.find(*key) or key in {row[:4] for row in new}:
+                continue  # never a duplicate (also covers a pair where one rule contains the other)
+            new.append((*key, target, float(min(r.e[a], r.e[b]))))
+        if new:
+            first = r.next_id
+            r.append(new)
+            self.created_ids = list(range(first, r.next_id))
+
+    def _eliminate(self) -> None:
+        """Back under the cap mu: first rules that a more general rule predicts as well, then the
+        least relevant; never the empty rule or the initial ones."""
+        r, p = self.rules, self.params
+        extra = len(r) - p.mu
+        cand = np.arange(r.n_initial, len(r))
+        vm, vv, cm, cv = r.view_mask, r.view_values, r.command_mask, r.command_values
+        # general[g, w]: rule g's view and command are subsets of rule w's (and g != w)
+        general = (
+            ((vm[:, None] & ~vm[None, cand]) == 0) & ((vv[None, cand] & vm[:, None]) == vv[:, None])
+            & ((cm[:, None] & ~cm[None, cand]) == 0)
+            & ((cv[None, cand] & cm[:, None]) == cv[:, None])
+        )  # fmt: skip
+        general[cand, np.arange(len(cand))] = False
+        as_good = (np.abs(r.q[:, None] - r.q[None, cand]) < p.redundancy) & (
+            r.e[:, None] <= r.e[None, cand]
+        )
+        redundant = np.any(general & as_good, axis=0)
+        relevance = 1.0 / (1.0 + r.blended_error(p)[cand])
+        order = np.lexsort((relevance, ~redundant))  # redundant first, then least relevant
+        drop = cand[order[:extra]]
+        self.removed_ids = r.ids[drop].tolist()
+        r.remove(drop)
+
+
+def param_docs() -> dict[str, str]:
+    """Each parameter's documentation (for YAML comments and the README)."""
+    return {f.name: f.metadata["doc"] for f in fields(PartialRuleParams)}
+
+
+def describe(rules: RuleSet, row: int) -> str:
+    """A rule in words: "if leg 2 up and leg 4 nearer than 6 -> leg 2 down: q ± e (n updates)"."""
+    parts = []
+    for f in range(12):
+        if rules.view_mask[row] >> f & 1:
+            leg, kind, value = f // 2 + 1, f % 2, rules.view_values[row] >> f & 1
+            if kind == 0:
+                parts.append(f"leg {leg} {'up' if value else 'down'}")
+            else:
+                cw = CIRCUIT[(CIRCUIT.index(leg) + 1) % 6]
+                parts.append(f"leg {leg} {'nearer' if value else 'not nearer'} than {cw}")
+    cmd = [
+        f"leg {leg + 1} {'up' if rules.command_values[row] >> leg & 1 else 'down'}"
+        for leg in range(6)
+        if rules.command_mask[row] >> leg & 1
+    ]
+    view = " and ".join(parts) if parts else "always"
+    command = ", ".join(cmd) if cmd else "any action"
+    q, e, n = rules.q[row], rules.e[row], rules.updates[row]
+    return f"if {view} -> {command}: {q:.4f} ± {e:.4f} ({n} updates)"

@@ -1,0 +1,52 @@
+"""Tabular Q-learning baseline (Watkins & Dayan) on the partial-rule learner's task: the same 12
+features (4096 situations), the same 18 actions and the same reward. Pure Python + numpy."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from freegait_learner.partial_rules import ACTIONS
+
+
+def _param(default, doc: str):
+    return field(default=default, metadata={"doc": doc})
+
+
+@dataclass(frozen=True)
+class QLearningParams:
+    """Parameters of the baseline; each ``doc`` says where the default comes from."""
+
+    gamma: float = _param(0.9, "Discount factor [1] (the same as the partial-rule learner).")
+    alpha: float = _param(0.1, "Learning rate [1] (our choice).")
+    epsilon: float = _param(0.05, "Share of random actions (epsilon-greedy) [1] (our choice).")
+    initial_q: float = _param(
+        0.5,
+        "Initial value of every entry [m]: optimistic (about the largest return, 0.05 / (1 - "
+        "gamma)), so that every action is tried (our choice).",
+    )
+
+
+class QLearner:
+    """Q[situation, action] with epsilon-greedy exploration; same act/learn interface as
+    ``PartialRuleLearner``."""
+
+    def __init__(self, params: QLearningParams | None = None) -> None:
+        self.params = params or QLearningParams()
+        self.q = np.full((4096, len(ACTIONS)), self.params.initial_q)
+        self._last: tuple[int, int] | None = None
+
+    def act(self, situation: int, rng: np.random.Generator) -> int:
+        explore = rng.random() < self.params.epsilon
+        row = self.q[situation]
+        best = np.flatnonzero(row == row.max())
+        action = int(rng.integers(len(ACTIONS))) if explore else int(rng.choice(best))
+        self._last = (situation, action)
+        return action
+
+    def learn(self, reward: float, next_situation: int, rng: np.random.Generator) -> None:
+        s, a = self._last
+        p = self.params
+        target = reward + p.gamma * self.q[next_situation].max()
+        self.q[s, a] += p.alpha * (target - self.q[s, a])

@@ -1,0 +1,137 @@
+"""Rule sets as data: save and load as readable YAML (``.yaml``/``.yml``) or JSON (``.json``).
+
+Every rule is stored with its fields and, for people, its text ("if leg 2 up and leg 4 nearer
+than 6 -> leg 2 down: q ± e (n updates)"). Saving is atomic (a temporary file in the same folder,
+then a rename), so a crash never leaves half a file; loading checks every field and says what is
+wrong with a file instead of failing later.
+"""
+
+from __future__ import annotations
+
+import json
+import math
+import os
+import tempfile
+from pathlib import Path
+
+import numpy as np
+import yaml
+
+from freegait_learner.partial_rules import RuleSet, describe
+
+FORMAT = "freegait-rules/1"
+_INT_FIELDS = ("id", "view_mask", "view_values", "command_mask", "command_values", "i", "updates")
+_LIMITS = {"view_mask": 4096, "view_values": 4096, "command_mask": 64, "command_values": 64}
+
+
+class RuleFileError(ValueError):
+    """A rule file that cannot be read or does not hold a valid rule set."""
+
+
+def to_dict(rules: RuleSet) -> dict:
+    """The rule set as plain data."""
+    return {
+        "format": FORMAT,
+        "n_initial": rules.n_initial,
+        "next_id": rules.next_id,
+        "rules": [
+            {
+                "id": int(rules.ids[k]),
+                "text": describe(rules, k),
+                "view_mask": int(rules.view_mask[k]),
+                "view_values": int(rules.view_values[k]),
+                "command_mask": int(rules.command_mask[k]),
+                "command_values": int(rules.command_values[k]),
+                "q": float(rules.q[k]),
+                "e": float(rules.e[k]),
+                "i": int(rules.i[k]),
+                "updates": int(rules.updates[k]),
+            }
+            for k in range(len(rules))
+        ],
+    }
+
+
+def from_dict(data, source: str = "rule set") -> RuleSet:
+    """Plain data -> rule set, checked. Raises ``RuleFileError`` naming the first problem."""
+    if not isinstance(data, dict) or data.get("format") != FORMAT:
+        raise RuleFileError(f"{source}: not a {FORMAT} rule set")
+    try:
+        rows = data["rules"]
+        n_initial, next_id = int(data["n_initial"]), int(data["next_id"])
+        cols = {name: [] for name in (*_INT_FIELDS, "q", "e")}
+        for k, row in enumerate(rows):
+            for name in _INT_FIELDS:
+                value = row[name]
+                if not isinstance(value, int) or isinstance(value, bool) or value < 0:
+                    raise RuleFileError(f"{source}: rule {k}: {name} must be an integer >= 0")
+                if value >= _LIMITS.get(name, math.inf):
+                    raise RuleFileError(f"{source}: rule {k}: {name} {value} out of range")
+                cols[name].append(value)
+            for name in ("q", "e"):
+                value = float(row[name])
+                if not math.isfinite(value) or (name == "e" and value < 0):
+                    raise RuleFileError(f"{source}: rule {k}: {name} {value} is not valid")
+                cols[name].append(value)
+            if (
+                row["view_values"] & ~row["view_mask"]
+                or row["command_values"] & ~row["command_mask"]
+            ):
+                raise RuleFileError(f"{source}: rule {k}: values outside their mask")
+    except (KeyError, TypeError, ValueError) as exc:
+        if isinstance(exc, RuleFileError):
+            raise
+        raise RuleFileError(f"{source}: missing or bad field ({exc!r})") from exc
+    if not rows or cols["view_mask"][0] != 0 or cols["command_mask"][0] != 0:
+        raise RuleFileError(f"{source}: the first rule must be the empty rule")
+    if not 1 <= n_initial <= len(rows) or len(set(cols["id"])) != len(rows):
+        raise RuleFileError(f"{source}: inconsistent n_initial or duplicate ids")
+    if next_id <= max(cols["id"]):
+        raise RuleFileError(f"{source}: next_id {next_id} not above every id")
+    ints = {name: np.array(cols[name], dtype=np.int64) for name in _INT_FIELDS}
+    return RuleSet(
+        view_mask=ints["view_mask"], view_values=ints["view_values"],
+        command_mask=ints["command_mask"], command_values=ints["command_values"],
+        q=np.array(cols["q"]), e=np.array(cols["e"]), i=ints["i"], updates=ints["updates"],
+        ids=ints["id"], n_initial=n_initial, next_id=next_id,
+    )  # fmt: skip
+
+
+def _is_json(path: Path) -> bool:
+    if path.suffix == ".json":
+        return True
+    if path.suffix in (".yaml", ".yml"):
+        return False
+    raise RuleFileError(f"{path}: use a .yaml, .yml or .json file name")
+
+
+def save(rules: RuleSet, path: str | os.PathLike) -> None:
+    """Write ``rules`` to ``path`` atomically (YAML or JSON by the suffix)."""
+    path = Path(path)
+    data = to_dict(rules)
+    as_json = _is_json(path)
+    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
+    try:
+        with os.fdopen(fd, "w") as f:
+            if as_json:
+                json.dump(data, f, indent=1)
+            else:
+                yaml.safe_dump(data, f, sort_keys=False, allow_unicode=True, width=120)
+            f.flush()
+            os.fsync(f.fileno())
+        os.replace(tmp, path)
+    except BaseException:
+        os.unlink(tmp)
+        raise
+
+
+def load(path: str | os.PathLike) -> RuleSet:
+    """Read a rule set saved by ``save``. Raises ``RuleFileError`` with the reason."""
+    path = Path(path)
+    as_json = _is_json(path)
+    try:
+        text = path.read_text()
+        data = json.loads(text) if as_json else yaml.safe_load(text)
+    except (OSError, UnicodeDecodeError, json.JSONDecodeError, yaml.YAMLError) as exc:
+        raise RuleFileError(f"cannot read rule file {path}: {exc}") from exc
+    return from_dict(data, str(path))

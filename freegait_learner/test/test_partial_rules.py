@@ -1,0 +1,175 @@
+"""The partial-rule learner: a statistics update by hand, creation and elimination invariants,
+exploration, rule files."""
+
+import numpy as np
+import pytest
+
+from freegait_learner import rulefile
+from freegait_learner.experiment import SCENARIOS
+from freegait_learner.partial_rules import (
+    ACTIONS,
+    PartialRuleLearner,
+    PartialRuleParams,
+    RuleSet,
+    confidence,
+    describe,
+    evaluate,
+    features,
+    up_list,
+    winners,
+)  # fmt: skip
+from freegait_learner.qlearning import QLearner, QLearningParams
+from freegait_sim.hexapod import Hexapod
+
+
+def three_rules() -> RuleSet:
+    """R0 empty; R1 "if leg 1 up -> any action"; R2 "always -> leg 2 up"."""
+    i = np.array([0, 7, 2])
+    return RuleSet(
+        view_mask=np.array([0, 1, 0]), view_values=np.array([0, 1, 0]),
+        command_mask=np.array([0, 0, 2]), command_values=np.array([0, 0, 2]),
+        q=np.array([0.02, 0.04, 0.03]), e=np.array([0.01, 0.005, 0.02]), i=i,
+        updates=np.array([0, 10, 3]), ids=np.arange(3), n_initial=3, next_id=3,
+    )  # fmt: skip
+
+
+def test_statistics_update_by_hand():
+    params = PartialRuleParams(gamma=0.5, alpha=0.05, beta=0.8, eta=7, tau=0)
+    learner = PartialRuleLearner(params, three_rules())
+    action = int(np.flatnonzero(ACTIONS == 0b000010)[0])  # leg 2 up
+    learner.observe(situation=0b1, action=action)  # leg 1 lifted: all three rules active
+    learner.learn(reward=0.05, next_situation=0, rng=np.random.default_rng(0))
+    # In s' = 0, R1 is inactive. Blended errors: R0 0.01 (c = 0); R2: c(2) = 0.8 * smoothstep(2/7)
+    # = 0.15860, eps = 0.02 c + 0.01 (1 - c) = 0.011586. R0 wins every action: v(s') = 0.02 and
+    # q* = 0.05 + 0.5 * 0.02 = 0.06.
+    r = learner.rules
+    # R0: m = 1 (first update): q = 0.06, e = 0.01 + (0.04 - 0.01) = 0.04; 0.04 > 0.02: i stays 0
+    # R1: m = max(0.05, 1/11): q = 0.04 + 0.02/11, e = 0.005 + (0.02 - 0.005)/11;
+    #     eps = 0.005 * 0.8 + 0.01 * 0.2 = 0.006, 0.02 > 0.012: i 7 -> 6
+    # R2: m = 1/4: q = 0.03 + 0.03/4 = 0.0375, e = 0.02 + 0.01/4 = 0.0225; 0.03 > 0.02317: i 2 -> 1
+    assert r.q == pytest.approx([0.06, 0.04 + 0.02 / 11, 0.0375])
+    assert r.e == pytest.approx([0.04, 0.005 + 0.015 / 11, 0.0225])
+    assert r.i.tolist() == [0, 6, 1] and r.updates.tolist() == [1, 11, 4]
+    assert confidence(2, 0.8, 7) == pytest.approx(0.8 * (2 / 7) ** 2 * (3 - 4 / 7))
+
+
+def test_target_inside_the_interval_raises_the_confidence_index():
+    params = PartialRuleParams(gamma=0.0, tau=0)
+    learner = PartialRuleLearner(params, three_rules())
+    action = int(np.flatnonzero(ACTIONS == 0)[0])  # nothing up: R2 (leg 2 up) not in accordance
+    learner.observe(situation=0b1, action=action)
+    learner.learn(reward=0.042, next_situation=0, rng=np.random.default_rng(0))
+    # R1: |0.042 - 0.04| = 0.002 <= 2 * 0.006: i 7 -> 8; R2 not updated
+    assert learner.rules.i.tolist()[1:] == [8, 2] and learner.rules.updates.tolist()[2] == 3
+
+
+def walk(learner, slices, seed=0, mu=None):
+    hexapod = Hexapod(SCENARIOS["headings"])
+    state, _ = hexapod.reset(seed=seed)
+    act_rng, learn_rng = np.random.default_rng([seed, 1]), np.random.default_rng([seed, 2])
+    situation = features(state.lifted, state.rear_margin)
+    for _ in range(slices):
+        action = learner.act(situation, act_rng)
+        state, reward, *_ = hexapod.step(up_list(ACTIONS[action]))
+        situation = features(state.lifted, state.rear_margin)
+        learner.learn(reward, situation, learn_rng)
+        yield learner
+
+
+def test_creation_and_elimination_invariants():
+    params = PartialRuleParams(mu=60, tau=5)
+    initial_ids = set(range(37))
+    created = removed = 0
+    for learner in walk(PartialRuleLearner(params), 400):
+        r = learner.rules
+        created += len(learner.created_ids)
+        removed += len(learner.removed_ids)
+        assert len(r) <= params.mu and len(learner.created_ids) <= params.tau
+        keys = set(zip(r.view_mask, r.view_values, r.command_mask, r.command_values, strict=True))
+        assert len(keys) == len(r)  # no duplicates
+        assert initial_ids <= set(r.ids.tolist()) and r.view_mask[0] == r.command_mask[0] == 0
+        assert len(set(r.ids.tolist())) == len(r)
+        assert np.all((r.view_values & ~r.view_mask) == 0)
+    assert created > 100 and removed > 50  # both mechanisms were exercised
+
+
+def test_exploration_narrows_as_confidence_grows():
+    # In situation 1 (leg 1 lifted) the action "nothing up" is predicted by R0 or R1 (e1 = 0.002,
+    # e0 = 0.02). eps1 = e1 c + e0 (1 - c): at i = 0 it equals eps0 = 0.02 (the tie goes to R0, the
+    # same interval); at i = 7 it is 0.002 * 0.8 + 0.02 * 0.2 = 0.0056 and R1 wins. Guesses are
+    # uniform on q +- 2 eps, so their spread shrinks by 0.28.
+    rules = three_rules()
+    rules.e[:] = [0.02, 0.002, 0.02]
+    params = PartialRuleParams()
+    nothing = int(np.flatnonzero(ACTIONS == 0)[0])
+    spread = {}
+    for i in (0, 7):
+        rules.i[1] = i
+        assert winners(rules, 0b1, params)[nothing] == (1 if i else 0)
+        rng = np.random.default_rng(3)
+        guesses = [evaluate(rules, 0b1, params, rng).guesses[nothing] for _ in range(4000)]
+        spread[i] = np.std(guesses)
+    assert spread[0] == pytest.approx(4 * 0.02 / np.sqrt(12), rel=0.05)
+    assert spread[7] / spread[0] == pytest.approx(0.28, rel=0.05)
+
+
+def test_rule_file_round_trip(tmp_path):
+    learner = PartialRuleLearner(PartialRuleParams(mu=80))
+    for _ in walk(learner, 200):
+        pass
+    for name in ("rules.yaml", "rules.json"):
+        rulefile.save(learner.rules, tmp_path / name)
+        loaded = rulefile.load(tmp_path / name)
+        for field in RuleSet.ARRAYS:
+            assert np.array_equal(getattr(loaded, field), getattr(learner.rules, field)), field
+        assert (loaded.n_initial, loaded.next_id) == (37, learner.rules.next_id)
+    text = (tmp_path / "rules.yaml").read_text()
+    assert describe(learner.rules, 40) in text
+
+
+@pytest.mark.parametrize(
+    ("content", "reason"),
+    [
+        ("not: [closed", "cannot read rule file"),
+        ("format: other\n", "not a freegait-rules/1 rule set"),
+        ("format: freegait-rules/1\nrules: []\nn_initial: 0\nnext_id: 0\n", "empty rule"),
+    ],
+)
+def test_corrupt_rule_files_raise_a_clear_error(tmp_path, content, reason):
+    (tmp_path / "bad.yaml").write_text(content)
+    with pytest.raises(rulefile.RuleFileError, match=reason):
+        rulefile.load(tmp_path / "bad.yaml")
+
+
+def test_bad_values_in_a_rule_file_are_refused(tmp_path):
+    data = rulefile.to_dict(three_rules())
+    data["rules"][1]["q"] = float("nan")
+    with pytest.raises(rulefile.RuleFileError, match="rule 1: q nan"):
+        rulefile.from_dict(data)
+    data = rulefile.to_dict(three_rules())
+    data["rules"][2]["command_mask"] = 64
+    with pytest.raises(rulefile.RuleFileError, match="out of range"):
+        rulefile.from_dict(data)
+
+
+def test_a_failed_save_leaves_the_previous_file(tmp_path, monkeypatch):
+    path = tmp_path / "rules.json"
+    rulefile.save(three_rules(), path)
+    before = path.read_text()
+
+    def broken(*args, **kwargs):
+        raise OSError("disk full")
+
+    monkeypatch.setattr(rulefile.json, "dump", broken)
+    with pytest.raises(OSError, match="disk full"):
+        rulefile.save(RuleSet.initial(0.05), path)
+    assert path.read_text() == before and list(tmp_path.iterdir()) == [path]
+
+
+def test_q_learning_update_by_hand():
+    learner = QLearner(QLearningParams(gamma=0.5, alpha=0.1, epsilon=0.0, initial_q=0.2))
+    action = learner.act(5, np.random.default_rng(0))
+    learner.learn(0.04, 9, np.random.default_rng(0))
+    # q = 0.2 + 0.1 * (0.04 + 0.5 * 0.2 - 0.2) = 0.194
+    assert learner.q[5, action] == pytest.approx(0.194)
+    assert np.count_nonzero(learner.q != 0.2) == 1
