@@ -7,13 +7,15 @@
   <maintainer email="freegait@example.org">freegait developers</maintainer>
   <license>Apache-2.0</license>
 
-  <exec_depend>rclpy</exec_depend>
   <exec_depend>freegait_msgs</exec_depend>
   <!-- the learner trains against the simulator core and extends the gait strategies -->
   <exec_depend>freegait_sim</exec_depend>
   <exec_depend>freegait_gait</exec_depend>
   <exec_depend>python3-numpy</exec_depend>
   <exec_depend>python3-matplotlib</exec_depend>
+  <exec_depend>python3-yaml</exec_depend>
+  <exec_depend>std_srvs</exec_depend>
+  <exec_depend>rclpy</exec_depend>
 
   <export>
     <build_type>ament_python</build_type>

@@ -1,3 +1,5 @@
+from glob import glob
+
 from setuptools import find_packages, setup
 
 package_name = "freegait_learner"
@@ -9,6 +11,7 @@ setup(
     data_files=[
         ("share/ament_index/resource_index/packages", ["resource/" + package_name]),
         ("share/" + package_name, ["package.xml"]),
+        ("share/" + package_name + "/config", glob("config/*")),
     ],
     install_requires=["setuptools"],
     zip_safe=True,
@@ -21,6 +24,10 @@ setup(
             "compare_gaits = freegait_learner.compare:main",
             "step_diagram = freegait_learner.diagram:main",
             "learning_curve = freegait_learner.learning_curve:main",
+            "learner_node = freegait_learner.node:main",
+            "top_rules = freegait_learner.top_rules:main",
         ],
+        # the gait node's `learned` strategy (freegait_gait finds it without depending on us)
+        "freegait_gait.strategies": ["learned = freegait_learner.learned:Learned"],
     },
 )

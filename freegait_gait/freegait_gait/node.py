@@ -12,16 +12,19 @@ from rclpy.parameter import Parameter
 from std_msgs.msg import Header
 
 from freegait_gait.rules import ccn, state_string
-from freegait_gait.strategies import STRATEGIES, Decision
+from freegait_gait.strategies import Decision, available_strategies
 from freegait_msgs.contract import (
-    COMMAND_QOS,
     GAIT_STATE,
+    HISTORY_QOS,
     LATCHED_QOS,
     LEG_STATES,
+    RULES,
+    RULES_QOS,
+    RULES_SNAPSHOT,
     STEP_COMMAND,
     STREAM_QOS,
-)  # fmt: skip
-from freegait_msgs.msg import GaitState, LegStates, StepCommand
+)
+from freegait_msgs.msg import GaitState, LegStates, RuleSet, StepCommand
 from freegait_msgs.node_main import run_node
 
 
@@ -46,7 +49,15 @@ class GaitNode(Node):
 
     def __init__(self, **kwargs) -> None:
         super().__init__("freegait_gait", **kwargs)
-        names = ", ".join(sorted(STRATEGIES))
+        self.strategies = available_strategies()
+        names = ", ".join(sorted(self.strategies))
+        self.seed = self.declare_parameter(
+            "seed",
+            0,
+            ParameterDescriptor(
+                description="Seed of strategies that draw (learned).", read_only=True
+            ),
+        ).value
         self.declare_parameter(
             "strategy",
             "ccn",
@@ -55,16 +66,20 @@ class GaitNode(Node):
         self.strategy = self._build(self.get_parameter("strategy").value)
         self.add_on_set_parameters_callback(self.on_set_parameters)
         self.last_slice: int | None = None
-        self.pub_command = self.create_publisher(StepCommand, STEP_COMMAND, COMMAND_QOS)
+        self.waiting: LegStates | None = None  # a state the strategy is not ready to answer yet
+        self.pub_command = self.create_publisher(StepCommand, STEP_COMMAND, HISTORY_QOS)
         self.pub_state = self.create_publisher(GaitState, GAIT_STATE, STREAM_QOS)
         self.create_subscription(LegStates, LEG_STATES, self.on_leg_states, LATCHED_QOS)
+        self.create_subscription(RuleSet, RULES, self.on_rules, RULES_QOS)
+        self.create_subscription(RuleSet, RULES_SNAPSHOT, self.on_rules, LATCHED_QOS)
         self.get_logger().info(f"up: strategy {self.strategy.name}")
 
-    @staticmethod
-    def _build(name: str):
-        if name not in STRATEGIES:
-            raise ValueError(f"unknown strategy {name!r}; known: {', '.join(sorted(STRATEGIES))}")
-        return STRATEGIES[name]()
+    def _build(self, name: str):
+        if name not in self.strategies:
+            raise ValueError(
+                f"unknown strategy {name!r}; known: {', '.join(sorted(self.strategies))}"
+            )
+        return self.strategies[name](seed=self.seed)
 
     def on_set_parameters(self, params: list[Parameter]) -> SetParametersResult:
         for p in params:
@@ -76,9 +91,29 @@ class GaitNode(Node):
                 self.get_logger().info(f"strategy changed to {p.value}")
         return SetParametersResult(successful=True)
 
+    def on_rules(self, msg: RuleSet) -> None:
+        """Rule sets go to the strategies that use them (learned); a waiting state may now be
+        answered."""
+        on_rules = getattr(self.strategy, "on_rules", None)
+        if on_rules is None:
+            return
+        if not on_rules(msg) and not msg.snapshot:
+            self.get_logger().warn(
+                f"rule increment for slice {msg.slice} does not continue the last one: waiting for "
+                "the next snapshot",
+                throttle_duration_sec=1.0,
+            )
+        if self.waiting is not None:
+            waiting, self.waiting = self.waiting, None
+            self.on_leg_states(waiting)
+
     def on_leg_states(self, msg: LegStates) -> None:
         if self.last_slice is not None and msg.slice == self.last_slice:
             return  # the same state again (latched re-delivery): already answered
+        ready = getattr(self.strategy, "ready", None)
+        if ready is not None and not ready(msg.slice):
+            self.waiting = msg  # lockstep determinism: act on slice k with the rules of k - 1
+            return
         if not all(math.isfinite(m) and m >= 0.0 for m in msg.rear_margin):
             self.get_logger().warn(
                 f"slice {msg.slice}: leg states with invalid rear margins {list(msg.rear_margin)}; "
@@ -88,7 +123,7 @@ class GaitNode(Node):
             return
         if self.last_slice is not None and msg.slice < self.last_slice:
             self.get_logger().info(f"slice went back to {msg.slice}: new run, strategy reset")
-            self.strategy = type(self.strategy)()
+            self.strategy = type(self.strategy)(seed=self.seed)
         self.last_slice = msg.slice
         decision = self.strategy.decide(msg.slice, msg.lifted, msg.rear_margin)
         command = StepCommand(slice=msg.slice, up=decision.up, strategy=self.strategy.name)

@@ -45,6 +45,9 @@ class Basic:
 
     name = "basic"
 
+    def __init__(self, seed: int = 0) -> None:
+        """Deterministic: ``seed`` is unused (every strategy takes one)."""
+
     def decide(self, slice_: int, lifted: Sequence[bool], rear_margin: Sequence[float]) -> Decision:
         rels = relations(rear_margin)
         legs = allowed(rels)
@@ -55,6 +58,9 @@ class Tripod:
     """The reference: {1, 4, 5} on even slices, {2, 3, 6} on odd ones, whatever the state."""
 
     name = "tripod"
+
+    def __init__(self, seed: int = 0) -> None:
+        """Deterministic: ``seed`` is unused (every strategy takes one)."""
 
     def decide(self, slice_: int, lifted: Sequence[bool], rear_margin: Sequence[float]) -> Decision:
         legs = [leg in TRIPODS[slice_ % 2] for leg in range(1, 7)]
@@ -76,7 +82,8 @@ class CcnRecovery:
 
     name = "ccn"
 
-    def __init__(self) -> None:
+    def __init__(self, seed: int = 0) -> None:
+        """Deterministic: ``seed`` is unused (every strategy takes one)."""
         self.overrides: dict[int, str] = {}
 
     def decide(self, slice_: int, lifted: Sequence[bool], rear_margin: Sequence[float]) -> Decision:
@@ -102,4 +109,18 @@ class CcnRecovery:
 
 
 STRATEGIES = {cls.name: cls for cls in (Basic, CcnRecovery, Tripod)}
-"""Strategy classes by name; the learner issue adds ``learned``."""
+"""The hand-coded strategy classes by name."""
+
+ENTRY_POINTS = "freegait_gait.strategies"
+"""Entry-point group through which other packages add strategies (freegait_learner adds
+``learned``) without freegait_gait depending on them. A strategy class takes ``seed`` and has
+``name`` and ``decide``; optionally ``on_rules(RuleSet msg)`` and ``ready(slice)`` (the node waits
+until it is true)."""
+
+
+def available_strategies() -> dict[str, type]:
+    """The hand-coded strategies and those installed through the entry points."""
+    from importlib.metadata import entry_points
+
+    found = {ep.name: ep.load() for ep in entry_points(group=ENTRY_POINTS)}
+    return STRATEGIES | found

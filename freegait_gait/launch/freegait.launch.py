@@ -1,6 +1,7 @@
-"""ros2 launch freegait_gait freegait.launch.py [extra_params:=FILE]
+"""ros2 launch freegait_gait freegait.launch.py [graph:=graph.yaml] [extra_params:=FILE]
 
-Starts the nodes listed in config/graph.yaml, each with its parameter file and, when given, an
+Starts the nodes listed in config/<graph> (graph.yaml: sim + gait; graph_learning.yaml: with the
+learner), each with its parameter file and, when given, an
 extra parameter file layered on top (e.g. config/teleop.yaml). launch_graph starts the same graph
 where ros2 launch is not installed.
 """
@@ -17,7 +18,8 @@ from launch_ros.actions import Node
 
 def _nodes(context):
     share = get_package_share_directory("freegait_gait")
-    with open(os.path.join(share, "config", "graph.yaml")) as f:
+    graph_file = LaunchConfiguration("graph").perform(context)
+    with open(os.path.join(share, "config", graph_file)) as f:
         graph = yaml.safe_load(f)
     extra = LaunchConfiguration("extra_params").perform(context)
     nodes = []
@@ -37,6 +39,9 @@ def _nodes(context):
 def generate_launch_description():
     return LaunchDescription(
         [
+            DeclareLaunchArgument(
+                "graph", default_value="graph.yaml", description="graph file in config/"
+            ),
             DeclareLaunchArgument(
                 "extra_params", default_value="", description="parameter file layered on top"
             ),

@@ -93,10 +93,22 @@ def learners() -> dict[str, type]:
     return {"partial_rules": PartialRuleLearner, "q_learning": QLearner}
 
 
-def learn(agent: str, params: HexapodParams, seed: int, slices: int) -> np.ndarray:
-    """Learn online from scratch for ``slices`` slices; the reward of each slice [m], shape (T,).
+@dataclass
+class LearningRun:
+    """What ``learn`` returns: the reward [m] and the action (up mask) of every slice, shape (T,),
+    and the learner as it ends."""
 
-    Acting and learning draw from two generators seeded from ``seed``, so a run is repeatable."""
+    rewards: np.ndarray
+    actions: np.ndarray
+    learner: object
+
+
+def learn(agent: str, params: HexapodParams, seed: int, slices: int) -> LearningRun:
+    """Learn online from scratch for ``slices`` slices.
+
+    Acting and learning draw from two generators seeded from ``seed`` ([seed, 1] and [seed, 2],
+    as the gait node's ``learned`` strategy and the learner node do), so a lockstep run over the
+    graph repeats this one exactly."""
     from freegait_learner.partial_rules import ACTIONS, features, up_list
 
     hexapod = Hexapod(params)
@@ -104,10 +116,11 @@ def learn(agent: str, params: HexapodParams, seed: int, slices: int) -> np.ndarr
     learner = learners()[agent]()
     act_rng, learn_rng = np.random.default_rng([seed, 1]), np.random.default_rng([seed, 2])
     situation = features(state.lifted, state.rear_margin)
-    rewards = np.empty(slices)
+    rewards, actions = np.empty(slices), np.empty(slices, dtype=np.int64)
     for k in range(slices):
         action = learner.act(situation, act_rng)
+        actions[k] = ACTIONS[action]
         state, rewards[k], _, _, _ = hexapod.step(up_list(ACTIONS[action]))
         situation = features(state.lifted, state.rear_margin)
         learner.learn(rewards[k], situation, learn_rng)
-    return rewards
+    return LearningRun(rewards=rewards, actions=actions, learner=learner)

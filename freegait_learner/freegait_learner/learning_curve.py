@@ -32,7 +32,7 @@ def first_reach(curve: np.ndarray, level: float) -> int | None:
 
 def _learn(job):
     agent, seed, slices = job
-    return learn(agent, SCENARIOS["headings"], seed, slices)
+    return learn(agent, SCENARIOS["headings"], seed, slices).rewards
 
 
 def main(argv: list[str] | None = None) -> int:

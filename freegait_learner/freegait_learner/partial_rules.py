@@ -34,7 +34,10 @@ class PartialRuleParams:
 
     gamma: float = _param(0.9, "Discount factor gamma [1] (our choice).")
     alpha: float = _param(
-        0.05, "Floor of the learning rate m = max(alpha, 1/(i+1)) [1] (our choice)."
+        0.05,
+        "Floor of the learning rate m = max(alpha, 1/(n+1)), n the rule's updates so far: an "
+        "average until 1/(n+1) reaches alpha (SPEC's Venturini averaging; n rather than the "
+        "confidence index i, which can drop) [1] (our choice).",
     )
     beta: float = _param(0.8, "Maximum confidence beta < 1 [1] (JAIR's figure).")
     eta: float = _param(7.0, "Confidence index at which the confidence reaches beta (JAIR).")
@@ -266,7 +269,7 @@ class PartialRuleLearner:
             key = (int(vm), int(vv), int(cm), int(cv))
             if r.find(*key) or key in {row[:4] for row in new}:
                 continue  # never a duplicate (also covers a pair where one rule contains the other)
-            new.append((*key, target, float(min(r.e[a], r.e[b]))))
+            new.append((*key, target, float(max(r.e[a], r.e[b]))))
         if new:
             first = r.next_id
             r.append(new)

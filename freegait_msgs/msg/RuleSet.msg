@@ -2,8 +2,10 @@
 # for late joiners) or an increment since the previous message.
 
 std_msgs/Header header    # stamp: when the update was made
-uint64 slice              # last slice whose reward is included in these rules
+uint64 slice              # slices learned from so far: these are the rules to act on slice `slice`
 bool snapshot             # true: rules is the whole set (removed_ids empty); false: an increment
 Rule[] rules              # rules created or updated (full set when snapshot)
 uint32[] removed_ids      # ids of rules eliminated since the previous message
 float64 empty_rule_error  # e of the empty rule (the global error used to blend the others) [m]
+float64 beta              # maximum confidence of the confidence function c = f(i) [1]
+float64 eta               # confidence index at which c reaches beta [1]

@@ -12,6 +12,7 @@ STEP_COMMAND = "freegait/step_command"
 REWARD = "freegait/reward"
 GAIT_STATE = "freegait/gait_state"
 RULES = "freegait/rules"
+RULES_SNAPSHOT = "freegait/rules/snapshot"
 ODOM = "odom"
 TF = "tf"
 TERRAIN = "freegait/terrain"
@@ -26,5 +27,13 @@ LATCHED_QOS = QoSProfile(
 """Latest state for late joiners (leg states, terrain, rule snapshot)."""
 STREAM_QOS = QoSProfile(depth=10, reliability=ReliabilityPolicy.RELIABLE)
 """Per-slice outputs (reward, odom, gait state, markers, diagnostics)."""
+HISTORY_QOS = QoSProfile(
+    depth=100, reliability=ReliabilityPolicy.RELIABLE, durability=DurabilityPolicy.TRANSIENT_LOCAL
+)
+"""Publishers of step commands and rewards: a learner that is discovered a little late still gets
+every slice (subscribe with this profile); the sim subscribes to commands volatile (COMMAND_QOS),
+so it never executes a stale one."""
+RULES_QOS = QoSProfile(depth=100, reliability=ReliabilityPolicy.RELIABLE)
+"""Rule-set increments: reliable, deep enough that none is overwritten before delivery."""
 TF_QOS = QoSProfile(depth=100, reliability=ReliabilityPolicy.RELIABLE)
 """tf, as tf2's broadcasters use it."""

@@ -19,6 +19,7 @@ from freegait_msgs.contract import (
     CMD_VEL,
     COMMAND_QOS,
     DIAGNOSTICS,
+    HISTORY_QOS,
     LATCHED_QOS,
     LEG_STATES,
     MARKERS,
@@ -84,7 +85,7 @@ class SimNode(Node):
         self.pending: StepCommand | None = None
 
         self.pub_states = self.create_publisher(LegStates, LEG_STATES, LATCHED_QOS)
-        self.pub_reward = self.create_publisher(Reward, REWARD, STREAM_QOS)
+        self.pub_reward = self.create_publisher(Reward, REWARD, HISTORY_QOS)
         self.pub_odom = self.create_publisher(Odometry, ODOM, STREAM_QOS)
         self.pub_tf = self.create_publisher(TFMessage, TF, TF_QOS)
         self.pub_terrain = self.create_publisher(OccupancyGrid, TERRAIN, LATCHED_QOS)

@@ -1,0 +1,13 @@
+# The learning graph: the robot, the gait node acting with the learned rules, the learner node.
+# Start it with launch_graph --graph <share>/config/graph_learning.yaml, or
+# ros2 launch freegait_gait freegait.launch.py graph:=graph_learning.yaml
+nodes:
+  - package: freegait_sim
+    executable: sim_node
+    parameters: config/sim.yaml
+  - package: freegait_gait
+    executable: gait_node
+    parameters: config/gait_learned.yaml
+  - package: freegait_learner
+    executable: learner_node
+    parameters: config/learner.yaml

@@ -1,0 +1,180 @@
+"""The learner node: learns partial rules from the graph's slices and publishes them (SPEC §3, §4).
+
+For each slice k it joins, by slice index, the leg states of k, the step command executed in k,
+the reward of k and the leg states of k + 1 (the next situation), updates the rules, and publishes
+the increment on ``freegait/rules`` (plus a full snapshot, latched, on
+``freegait/rules/snapshot`` at start, after a reset and every ``snapshot_every`` slices).
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import sys
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+from rcl_interfaces.msg import ParameterDescriptor
+from rclpy.exceptions import ParameterException
+from rclpy.node import Node
+from std_srvs.srv import Trigger
+
+from freegait_learner import rulefile
+from freegait_learner.conversions import rule_set_msg
+from freegait_learner.partial_rules import ACTIONS, PartialRuleLearner, PartialRuleParams, features
+from freegait_msgs.contract import (
+    HISTORY_QOS,
+    LATCHED_QOS,
+    LEG_STATES,
+    REWARD,
+    RULES,
+    RULES_QOS,
+    RULES_SNAPSHOT,
+    STEP_COMMAND,
+)  # fmt: skip
+from freegait_msgs.msg import LegStates, Reward, RuleSet, StepCommand
+from freegait_msgs.node_main import run_node
+from freegait_msgs.robot import up_mask
+
+
+def _param(default, doc: str):
+    return dataclasses.field(default=default, metadata={"doc": doc})
+
+
+@dataclass(frozen=True)
+class LearnerNodeConfig:
+    """Node parameters besides the algorithm's (``PartialRuleParams``)."""
+
+    seed: int = _param(0, "Seed of rule creation (the gait node's seed drives the acting).")
+    rules_file: str = _param(
+        "", "Rule file (.yaml/.json) to resume from if it exists, and to save."
+    )
+    save_every: int = _param(0, "Save the rules to rules_file every this many slices; 0: never.")
+    snapshot_every: int = _param(100, "Publish a full snapshot every this many slices [1].")
+
+
+class LearnerNode(Node):
+    """Partial-rule learner. See the README for topics, services and parameters."""
+
+    def __init__(self, **kwargs) -> None:
+        super().__init__("freegait_learner", **kwargs)
+        self.config = self._declare(LearnerNodeConfig)
+        self.params = self._declare(PartialRuleParams)
+        self.learner = self._new_learner()
+        self.rng = np.random.default_rng([self.config.seed, 2])
+        self.states: dict[int, LegStates] = {}
+        self.commands: dict[int, StepCommand] = {}
+        self.rewards: dict[int, Reward] = {}
+        self.next: int | None = None  # the next slice to learn from
+        self.pub_rules = self.create_publisher(RuleSet, RULES, RULES_QOS)
+        self.pub_snapshot = self.create_publisher(RuleSet, RULES_SNAPSHOT, LATCHED_QOS)
+        self.create_subscription(LegStates, LEG_STATES, self.on_states, LATCHED_QOS)
+        self.create_subscription(StepCommand, STEP_COMMAND, self.on_command, HISTORY_QOS)
+        self.create_subscription(Reward, REWARD, self.on_reward, HISTORY_QOS)
+        self.create_service(Trigger, "~/save", self.on_save)
+        self.create_service(Trigger, "~/reset", self.on_reset)
+        self.get_logger().info(f"up: {len(self.learner.rules)} rules")
+
+    def _declare(self, cls):
+        values = {}
+        for f in dataclasses.fields(cls):
+            descriptor = ParameterDescriptor(description=f.metadata["doc"], read_only=True)
+            values[f.name] = self.declare_parameter(f.name, f.default, descriptor).value
+        return cls(**values)
+
+    def _new_learner(self) -> PartialRuleLearner:
+        path = self.config.rules_file
+        if path and Path(path).exists():
+            self.get_logger().info(f"resuming from {path}")
+            return PartialRuleLearner(self.params, rulefile.load(path))
+        return PartialRuleLearner(self.params)
+
+    # -- callbacks --------------------------------------------------------------------------
+
+    def on_states(self, msg: LegStates) -> None:
+        if self.next is None:  # the first slice seen: learning starts here
+            self.next = msg.slice
+            self.publish_snapshot()
+        self.states[msg.slice] = msg
+        self.learn_ready_slices()
+
+    def on_command(self, msg: StepCommand) -> None:
+        self.commands[msg.slice] = msg
+        self.learn_ready_slices()
+
+    def on_reward(self, msg: Reward) -> None:
+        self.rewards[msg.slice] = msg
+        self.learn_ready_slices()
+
+    def on_save(self, request, response):
+        if not self.config.rules_file:
+            response.success, response.message = False, "no rules_file parameter set"
+            return response
+        rulefile.save(self.learner.rules, self.config.rules_file)
+        response.success, response.message = True, f"saved {len(self.learner.rules)} rules"
+        return response
+
+    def on_reset(self, request, response):
+        self.learner = PartialRuleLearner(self.params)
+        self.publish_snapshot()
+        response.success, response.message = True, "rules reset to the initial controller"
+        return response
+
+    # -- work -------------------------------------------------------------------------------
+
+    def learn_ready_slices(self) -> None:
+        """Learn from every slice whose four messages have arrived, in slice order. A slice whose
+        leg states never came (realtime mode can overwrite them) is skipped."""
+        if self.next is not None and self.next not in self.states:
+            later = [s for s in self.states if s > self.next]
+            if later:
+                self.get_logger().warn(
+                    f"no leg states for slices {self.next}..{min(later) - 1}: skipped",
+                    throttle_duration_sec=1.0,
+                )
+                self.next = min(later)
+        k = self.next
+        while k is not None and all(
+            (k in self.states, k in self.commands, k in self.rewards, k + 1 in self.states)
+        ):
+            situation = features(self.states[k].lifted, self.states[k].rear_margin)
+            action = int(np.flatnonzero(ACTIONS == up_mask(self.commands[k].up))[0])
+            following = self.states[k + 1]
+            self.learner.observe(situation, action)
+            self.learner.learn(
+                self.rewards[k].advance,
+                features(following.lifted, following.rear_margin),
+                self.rng,
+            )
+            for table in (self.states, self.commands, self.rewards):
+                table.pop(k)
+            k = self.next = k + 1
+            changed = self.learner.updated_ids + self.learner.created_ids
+            msg = rule_set_msg(
+                self.learner.rules, self.params, k, changed, self.learner.removed_ids
+            )
+            msg.header.stamp = self.get_clock().now().to_msg()
+            self.pub_rules.publish(msg)
+            if self.config.snapshot_every and k % self.config.snapshot_every == 0:
+                self.publish_snapshot()
+            if (
+                self.config.save_every
+                and self.config.rules_file
+                and k % self.config.save_every == 0
+            ):
+                rulefile.save(self.learner.rules, self.config.rules_file)
+
+    def publish_snapshot(self) -> None:
+        msg = rule_set_msg(self.learner.rules, self.params, self.next or 0)
+        msg.header.stamp = self.get_clock().now().to_msg()
+        self.pub_snapshot.publish(msg)
+
+
+def main(args: list[str] | None = None) -> int:
+    return run_node(
+        LearnerNode, "freegait_learner", args, (ValueError, ParameterException, OSError)
+    )
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,59 @@
+"""The learning graph over DDS (sim, gait acting with the learned rules, learner) repeats the
+in-process run of the same seed exactly: same steps, same rewards, same rule set."""
+
+from __future__ import annotations
+
+import numpy as np
+from conftest import Driver
+from rclpy.parameter import Parameter
+
+from freegait_gait.node import GaitNode
+from freegait_learner.conversions import RuleMirror
+from freegait_learner.experiment import SCENARIOS, learn
+from freegait_learner.node import LearnerNode
+from freegait_learner.partial_rules import RuleSet as CoreRules
+from freegait_msgs.contract import LATCHED_QOS, RULES, RULES_QOS, RULES_SNAPSHOT
+from freegait_msgs.msg import RuleSet
+from freegait_msgs.robot import up_mask
+from freegait_sim.node import SimNode
+
+SEED, SLICES = 5, 120
+
+
+def test_lockstep_learning_over_dds_equals_the_in_process_run(graph):
+    scenario = SCENARIOS["headings"]
+    graph.add(
+        SimNode,
+        parameter_overrides=[
+            Parameter("seed", value=SEED),
+            Parameter("initial_posture", value=scenario.initial_posture),
+            Parameter("heading_mean_slices", value=scenario.heading_mean_slices),
+        ],
+    )
+    graph.add(
+        GaitNode,
+        parameter_overrides=[Parameter("strategy", value="learned"), Parameter("seed", value=SEED)],
+    )
+    graph.add(LearnerNode, parameter_overrides=[Parameter("seed", value=SEED)])
+    watch = graph.add(Driver)
+    messages: list[RuleSet] = []
+    watch.create_subscription(RuleSet, RULES, messages.append, RULES_QOS)
+    watch.create_subscription(RuleSet, RULES_SNAPSHOT, messages.append, LATCHED_QOS)
+    graph.spin_until(lambda: any(m.slice >= SLICES and not m.snapshot for m in messages), 60)
+
+    reference = learn("partial_rules", scenario, SEED, SLICES)
+    commands = {c.slice: up_mask(c.up) for c in watch.commands}
+    assert [commands[k] for k in range(SLICES)] == reference.actions.tolist()
+    assert [watch.rewards[k].advance for k in range(SLICES)] == reference.rewards.tolist()
+
+    mirror = RuleMirror()
+    mirror.apply(next(m for m in messages if m.snapshot and m.slice == 0))
+    for m in sorted((m for m in messages if not m.snapshot), key=lambda m: m.slice):
+        if m.slice <= SLICES:
+            assert mirror.apply(m)
+    assert mirror.slice == SLICES
+    ours: CoreRules = reference.learner.rules
+    for name in ("ids", "view_mask", "view_values", "command_mask", "command_values", "q", "e",
+                 "i", "updates"):  # fmt: skip
+        assert np.array_equal(getattr(mirror.rules, name), getattr(ours, name)), name
+    assert len(ours) > 37  # rules were created on the way
