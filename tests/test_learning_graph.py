@@ -57,3 +57,40 @@ def test_lockstep_learning_over_dds_equals_the_in_process_run(graph):
                  "i", "updates"):  # fmt: skip
         assert np.array_equal(getattr(mirror.rules, name), getattr(ours, name)), name
     assert len(ours) > 37  # rules were created on the way
+
+
+def test_save_reset_services_and_snapshot_for_late_joiners(graph, tmp_path):
+    from std_srvs.srv import Trigger
+
+    from freegait_learner import rulefile
+
+    path = tmp_path / "rules.yaml"
+    graph.add(SimNode)
+    graph.add(GaitNode, parameter_overrides=[Parameter("strategy", value="learned")])
+    graph.add(
+        LearnerNode,
+        parameter_overrides=[
+            Parameter("rules_file", value=str(path)),
+            Parameter("snapshot_every", value=10),
+        ],
+    )
+    watch = graph.add(Driver)
+    graph.spin_until(lambda: len(watch.rewards) >= 30, 30)
+    late: list[RuleSet] = []  # joins now: gets the latest snapshot from the latched topic
+    watch.create_subscription(RuleSet, RULES_SNAPSHOT, late.append, LATCHED_QOS)
+    graph.spin_until(lambda: late)
+    assert late[0].snapshot and late[0].slice >= 30 - 10 and late[0].slice % 10 == 0
+
+    def call(name):
+        client = watch.create_client(Trigger, f"/freegait_learner/{name}")
+        graph.spin_until(lambda: client.service_is_ready())
+        future = client.call_async(Trigger.Request())
+        graph.spin_until(future.done)
+        return future.result()
+
+    saved = call("save")
+    assert saved.success and path.exists()
+    assert len(rulefile.load(path)) == int(saved.message.split()[1])
+    reset = call("reset")
+    assert reset.success
+    graph.spin_until(lambda: any(len(m.rules) == 37 for m in late))  # the initial controller

@@ -85,12 +85,15 @@ def run(
     )
 
 
-def learners() -> dict[str, type]:
-    """The learning agents by name (imported here so the harness stays the one place)."""
-    from freegait_learner.partial_rules import PartialRuleLearner
-    from freegait_learner.qlearning import QLearner
+def learners() -> dict[str, tuple[type, type]]:
+    """The learning agents by name: (learner class, its parameter dataclass)."""
+    from freegait_learner.partial_rules import PartialRuleLearner, PartialRuleParams
+    from freegait_learner.qlearning import QLearner, QLearningParams
 
-    return {"partial_rules": PartialRuleLearner, "q_learning": QLearner}
+    return {
+        "partial_rules": (PartialRuleLearner, PartialRuleParams),
+        "q_learning": (QLearner, QLearningParams),
+    }
 
 
 @dataclass
@@ -103,17 +106,18 @@ class LearningRun:
     learner: object
 
 
-def learn(agent: str, params: HexapodParams, seed: int, slices: int) -> LearningRun:
+def learn(agent: str, params: HexapodParams, seed: int, slices: int, **agent_params) -> LearningRun:
     """Learn online from scratch for ``slices`` slices.
 
     Acting and learning draw from two generators seeded from ``seed`` ([seed, 1] and [seed, 2],
     as the gait node's ``learned`` strategy and the learner node do), so a lockstep run over the
-    graph repeats this one exactly."""
+    graph repeats this one exactly. ``agent_params`` override the agent's defaults."""
     from freegait_learner.partial_rules import ACTIONS, features, up_list
 
     hexapod = Hexapod(params)
     state, _ = hexapod.reset(seed=seed)
-    learner = learners()[agent]()
+    learner_cls, params_cls = learners()[agent]
+    learner = learner_cls(params_cls(**agent_params))
     act_rng, learn_rng = np.random.default_rng([seed, 1]), np.random.default_rng([seed, 2])
     situation = features(state.lifted, state.rear_margin)
     rewards, actions = np.empty(slices), np.empty(slices, dtype=np.int64)

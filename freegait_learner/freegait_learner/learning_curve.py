@@ -31,8 +31,8 @@ def first_reach(curve: np.ndarray, level: float) -> int | None:
 
 
 def _learn(job):
-    agent, seed, slices = job
-    return learn(agent, SCENARIOS["headings"], seed, slices).rewards
+    agent, seed, slices, overrides = job
+    return learn(agent, SCENARIOS["headings"], seed, slices, **overrides).rewards
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -42,16 +42,20 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--window", type=int, default=500, help="moving window [slices]")
     parser.add_argument("--agents", nargs="+", default=list(learners()), choices=list(learners()))
     parser.add_argument("--jobs", type=int, default=2, help="processes")
+    parser.add_argument("--gamma", type=float, help="discount of both agents (default: theirs)")
     parser.add_argument("--out", default="learning_curve.png")
     args = parser.parse_args(argv)
     seeds = range(args.seeds)
     hand = {s: measure(s, "headings", seeds, args.slices)["advance"] for s in ("basic", "ccn")}
-    jobs = list(product(args.agents, seeds, [args.slices]))
+    overrides = {} if args.gamma is None else {"gamma": args.gamma}
+    jobs = list(product(args.agents, seeds, [args.slices], [overrides]))
     with ProcessPoolExecutor(args.jobs) as pool:
         runs = list(pool.map(_learn, jobs))
-    curves = {a: np.array([r for (agent, _, _), r in zip(jobs, runs, strict=True) if agent == a])
+    curves = {a: np.array([r for (agent, *_), r in zip(jobs, runs, strict=True) if agent == a])
               for a in args.agents}  # fmt: skip
-    print(f"headings scenario, {args.seeds} seeds x {args.slices} slices, window {args.window}\n")
+    gamma = "defaults" if args.gamma is None else f"gamma {args.gamma}"
+    print(f"headings scenario, {args.seeds} seeds x {args.slices} slices, window {args.window}, "
+          f"agents' {gamma}\n")  # fmt: skip
     print("| strategy | advance, last quarter [mm/slice] | first slice at ccn's level |")
     print("| --- | --- | --- |")
     for name, values in hand.items():

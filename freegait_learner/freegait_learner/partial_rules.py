@@ -32,7 +32,10 @@ def _param(default, doc: str):
 class PartialRuleParams:
     """Parameters of the learner; each ``doc`` says where the default comes from."""
 
-    gamma: float = _param(0.9, "Discount factor gamma [1] (our choice).")
+    gamma: float = _param(
+        0.5,
+        "Discount factor gamma [1] (our choice: learning_curve --gamma 0.9 learns less, README).",
+    )
     alpha: float = _param(
         0.05,
         "Floor of the learning rate m = max(alpha, 1/(n+1)), n the rule's updates so far: an "

@@ -18,13 +18,13 @@ def _param(default, doc: str):
 class QLearningParams:
     """Parameters of the baseline; each ``doc`` says where the default comes from."""
 
-    gamma: float = _param(0.9, "Discount factor [1] (the same as the partial-rule learner).")
+    gamma: float = _param(0.5, "Discount factor [1] (the same as the partial-rule learner).")
     alpha: float = _param(0.1, "Learning rate [1] (our choice).")
     epsilon: float = _param(0.05, "Share of random actions (epsilon-greedy) [1] (our choice).")
     initial_q: float = _param(
-        0.5,
-        "Initial value of every entry [m]: optimistic (about the largest return, 0.05 / (1 - "
-        "gamma)), so that every action is tried (our choice).",
+        0.15,
+        "Initial value of every entry [m]: optimistic (above the largest return, 0.057 / (1 - "
+        "gamma) = 0.114), so that every action is tried (our choice).",
     )
 
 
