@@ -13,6 +13,10 @@
   <exec_depend>geometry_msgs</exec_depend>
   <exec_depend>ament_index_python</exec_depend>
   <exec_depend>python3-yaml</exec_depend>
+  <!-- record / bag_summary: the graph's topics, and rosbags (pip: rosbags) for the bag -->
+  <exec_depend>nav_msgs</exec_depend>
+  <exec_depend>tf2_msgs</exec_depend>
+  <exec_depend>diagnostic_msgs</exec_depend>
   <!-- No dependency on freegait_sim: config/graph.yaml names the robot node to launch (the sim,
        or a hardware driver keeping the same topic contract). -->
   <exec_depend>launch</exec_depend>

@@ -26,6 +26,8 @@ setup(
             "launch_graph = freegait_gait.launcher:main",
             "heading = freegait_gait.teleop:main",
             "status = freegait_gait.status:main",
+            "record = freegait_gait.record:main",
+            "bag_summary = freegait_gait.record:summary_main",
         ],
     },
 )

@@ -4,7 +4,10 @@
 #      processes, lockstep): advance per slice, sum of rewards, odometry;
 #   2. the hand-coded strategies on the paper's scenarios, 10 seeds each (compare_gaits),
 #      written to out/compare.md;
-#   3. the step sequence diagram of Fig. 2 (step_diagram), written to out/step_diagram.png.
+#   3. the step sequence diagram of Fig. 2 (step_diagram), written to out/step_diagram.png;
+#   4. the learners' curves against basic and ccn (learning_curve), out/learning_curve.png;
+#   5. the graph (sim + gait, separate processes, lockstep) on the paper's scenario, recorded to a
+#      rosbag2 bag, out/bag, and read back (bag_summary).
 # SLICES (default 40) sets the length of run 1, ROS_DOMAIN_ID its DDS domain.
 set -euo pipefail
 ws="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
@@ -30,3 +33,18 @@ echo "== 2. basic, ccn and tripod on the paper's scenarios (out/compare.md)"
 
 echo "== 3. step sequence diagram from the posture of Fig. 2"
 "$ws/run" freegait_learner step_diagram --strategies basic ccn tripod --out "$out/step_diagram.png"
+
+echo "== 4. learning online from scratch (out/learning_curve.png)"
+"$ws/run" freegait_learner learning_curve --out "$out/learning_curve.png" | tee "$out/learning.md"
+
+echo "== 5. the graph over DDS on the paper's scenario, recorded (out/bag)"
+rm -rf "$out/bag"
+share="$ws/install/freegait_gait/share/freegait_gait"
+"$ws/run" freegait_gait launch_graph --params "$share/config/experiment.yaml" &
+graph=$!
+trap 'kill -TERM "$graph" 2>/dev/null || true; wait "$graph" || true' EXIT
+"$ws/run" freegait_gait record --output "$out/bag" --slices "${BAG_SLICES:-1000}"
+kill -TERM "$graph"
+wait "$graph"
+trap - EXIT
+"$ws/run" freegait_gait bag_summary "$out/bag"

@@ -25,6 +25,7 @@ from freegait_msgs.contract import (
     COMMAND_QOS,
     DIAGNOSTICS,
     GAIT_STATE,
+    HISTORY_QOS,
     LATCHED_QOS,
     LEG_STATES,
     ODOM,
@@ -32,7 +33,7 @@ from freegait_msgs.contract import (
     STEP_COMMAND,
     STREAM_QOS,
     TERRAIN,
-)  # fmt: skip
+)
 from freegait_msgs.msg import GaitState, LegStates, Reward, StepCommand
 
 TOP = Path(__file__).resolve().parent.parent
@@ -111,7 +112,7 @@ class Driver(Node):
         self.terrain: OccupancyGrid | None = None
         self.gait: dict[int, GaitState] = {}
         self.commands: list[StepCommand] = []
-        self.cmd = self.create_publisher(StepCommand, STEP_COMMAND, COMMAND_QOS)
+        self.cmd = self.create_publisher(StepCommand, STEP_COMMAND, HISTORY_QOS)
         self.vel = self.create_publisher(twist, CMD_VEL, COMMAND_QOS)
         self.create_subscription(LegStates, LEG_STATES, self.on_states, LATCHED_QOS)
         self.create_subscription(Reward, REWARD, self.on_reward, STREAM_QOS)

@@ -31,7 +31,7 @@ from freegait_msgs.contract import (
     RULES_QOS,
     RULES_SNAPSHOT,
     STEP_COMMAND,
-)  # fmt: skip
+)
 from freegait_msgs.msg import LegStates, Reward, RuleSet, StepCommand
 from freegait_msgs.node_main import run_node
 from freegait_msgs.robot import up_mask

@@ -17,7 +17,7 @@ from freegait_learner.partial_rules import (
     features,
     up_list,
     winners,
-)  # fmt: skip
+)
 from freegait_learner.qlearning import QLearner, QLearningParams
 from freegait_sim.hexapod import Hexapod
 

@@ -30,9 +30,10 @@ STREAM_QOS = QoSProfile(depth=10, reliability=ReliabilityPolicy.RELIABLE)
 HISTORY_QOS = QoSProfile(
     depth=100, reliability=ReliabilityPolicy.RELIABLE, durability=DurabilityPolicy.TRANSIENT_LOCAL
 )
-"""Publishers of step commands and rewards: a learner that is discovered a little late still gets
-every slice (subscribe with this profile); the sim subscribes to commands volatile (COMMAND_QOS),
-so it never executes a stale one."""
+"""Every publisher of step commands and rewards uses this: a learner or recorder discovered a
+little late still gets every slice (they subscribe with this profile, which needs a transient-local
+publisher); the sim subscribes to commands volatile (COMMAND_QOS), so it never executes a stale
+one."""
 RULES_QOS = QoSProfile(depth=100, reliability=ReliabilityPolicy.RELIABLE)
 """Rule-set increments: reliable, deep enough that none is overwritten before delivery."""
 TF_QOS = QoSProfile(depth=100, reliability=ReliabilityPolicy.RELIABLE)

@@ -30,7 +30,7 @@ from freegait_msgs.contract import (
     TERRAIN,
     TF,
     TF_QOS,
-)  # fmt: skip
+)
 from freegait_msgs.msg import LegStates, Reward, StepCommand
 from freegait_msgs.node_main import run_node
 from freegait_sim import conversions

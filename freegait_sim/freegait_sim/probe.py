@@ -19,14 +19,14 @@ from rclpy.executors import ExternalShutdownException
 from rclpy.node import Node
 
 from freegait_msgs.contract import (
-    COMMAND_QOS,
+    HISTORY_QOS,
     LATCHED_QOS,
     LEG_STATES,
     ODOM,
     REWARD,
     STEP_COMMAND,
     STREAM_QOS,
-)  # fmt: skip
+)
 from freegait_msgs.msg import LegStates, Reward, StepCommand
 from freegait_msgs.robot import TRIPODS
 
@@ -50,7 +50,7 @@ class TripodProbe(Node):
         self.first_slice: int | None = None
         self.latest: LegStates | None = None
         self.sent: set[int] = set()
-        self.pub = self.create_publisher(StepCommand, STEP_COMMAND, COMMAND_QOS)
+        self.pub = self.create_publisher(StepCommand, STEP_COMMAND, HISTORY_QOS)
         self.create_subscription(LegStates, LEG_STATES, self.on_states, LATCHED_QOS)
         self.create_subscription(Reward, REWARD, self.rewards.append, STREAM_QOS)
         self.create_subscription(Odometry, ODOM, self.on_odom, STREAM_QOS)

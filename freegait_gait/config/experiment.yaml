@@ -1,0 +1,6 @@
+# Layer on top of the graph's parameters for the paper's scenario (SPEC §5): random initial posture
+# and a random heading every 20 slices on average, in lockstep.
+freegait_sim:
+  ros__parameters:
+    initial_posture: random
+    heading_mean_slices: 20.0   # [slices]
