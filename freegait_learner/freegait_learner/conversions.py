@@ -49,6 +49,19 @@ def rule_set_msg(
     )
 
 
+# Rule message field -> RuleSet array.
+_FIELDS = {
+    "view_mask": "view_mask",
+    "view_values": "view_values",
+    "command_mask": "command_mask",
+    "command_values": "command_values",
+    "q": "q",
+    "e": "e",
+    "confidence_index": "i",
+    "updates": "updates",
+}
+
+
 class RuleMirror:
     """The learner's rule set rebuilt from RuleSet messages, rows in id order as the learner keeps
     them, so that evaluation (ties go to the lowest row) gives exactly the learner's answer."""
@@ -63,32 +76,27 @@ class RuleMirror:
         was taken (an increment after a gap is refused until the next snapshot)."""
         if not msg.snapshot and (self.slice is None or msg.slice != self.slice + 1):
             return False
-        rows = {r.id: r for r in msg.rules}
-        if msg.snapshot:
-            table = rows
-        else:
-            table = {int(i): self._row(k) for k, i in enumerate(self.rules.ids)}
-            for i in msg.removed_ids:
-                table.pop(int(i), None)
-            table.update(rows)
-        ids = sorted(table)
-        get = [table[i] for i in ids]
+        ids = np.array([r.id for r in msg.rules], dtype=np.int64)
+        cols = {
+            attr: np.array([getattr(r, field) for r in msg.rules], dtype=_dtype(attr))
+            for field, attr in _FIELDS.items()
+        }
+        if not msg.snapshot:  # keep the rules neither changed nor removed, add the changed ones
+            old = self.rules
+            keep = ~np.isin(old.ids, np.concatenate([ids, np.array(msg.removed_ids, np.int64)]))
+            ids = np.concatenate([old.ids[keep], ids])
+            cols = {a: np.concatenate([getattr(old, a)[keep], col]) for a, col in cols.items()}
+        order = np.argsort(ids, kind="stable")
         self.rules = RuleSet(
-            view_mask=np.array([r.view_mask for r in get], dtype=np.int64),
-            view_values=np.array([r.view_values for r in get], dtype=np.int64),
-            command_mask=np.array([r.command_mask for r in get], dtype=np.int64),
-            command_values=np.array([r.command_values for r in get], dtype=np.int64),
-            q=np.array([r.q for r in get]),
-            e=np.array([r.e for r in get]),
-            i=np.array([r.confidence_index for r in get], dtype=np.int64),
-            updates=np.array([r.updates for r in get], dtype=np.int64),
-            ids=np.array(ids, dtype=np.int64),
+            **{a: col[order] for a, col in cols.items()},
+            ids=ids[order],
             n_initial=0,
-            next_id=ids[-1] + 1,
+            next_id=int(ids.max()) + 1,
         )
         self.params = PartialRuleParams(beta=msg.beta, eta=msg.eta)
         self.slice = msg.slice
         return True
 
-    def _row(self, k: int) -> Rule:
-        return rule_msgs(self.rules, [k])[0]
+
+def _dtype(attr: str):
+    return np.float64 if attr in ("q", "e") else np.int64

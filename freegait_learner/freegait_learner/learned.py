@@ -9,7 +9,7 @@ from collections.abc import Sequence
 
 import numpy as np
 
-from freegait_gait.rules import allowed, relations
+from freegait_gait.rules import relations
 from freegait_gait.strategies import Decision
 from freegait_learner.conversions import RuleMirror
 from freegait_learner.partial_rules import ACTIONS, evaluate, features, up_list
@@ -35,7 +35,5 @@ class Learned:
     def decide(self, slice_: int, lifted: Sequence[bool], rear_margin: Sequence[float]) -> Decision:
         situation = features(lifted, rear_margin)
         action = evaluate(self.mirror.rules, situation, self.mirror.params, self.rng).action
-        rels = relations(rear_margin)
-        return Decision(
-            up=up_list(ACTIONS[action]), relations=rels, virtual="", allowed=allowed(rels)
-        )
+        up = up_list(ACTIONS[action])
+        return Decision(up=up, relations=relations(rear_margin), virtual="", allowed=up)

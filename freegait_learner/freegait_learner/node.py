@@ -14,7 +14,6 @@ from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
-from rcl_interfaces.msg import ParameterDescriptor
 from rclpy.exceptions import ParameterException
 from rclpy.node import Node
 from std_srvs.srv import Trigger
@@ -33,7 +32,7 @@ from freegait_msgs.contract import (
     STEP_COMMAND,
 )
 from freegait_msgs.msg import LegStates, Reward, RuleSet, StepCommand
-from freegait_msgs.node_main import run_node
+from freegait_msgs.node_main import declare_parameters, run_node
 from freegait_msgs.robot import up_mask
 
 
@@ -58,8 +57,8 @@ class LearnerNode(Node):
 
     def __init__(self, **kwargs) -> None:
         super().__init__("freegait_learner", **kwargs)
-        self.config = self._declare(LearnerNodeConfig)
-        self.params = self._declare(PartialRuleParams)
+        self.config = declare_parameters(self, LearnerNodeConfig)
+        self.params = declare_parameters(self, PartialRuleParams)
         self.learner = self._new_learner()
         self.rng = np.random.default_rng([self.config.seed, 2])
         self.states: dict[int, LegStates] = {}
@@ -74,13 +73,6 @@ class LearnerNode(Node):
         self.create_service(Trigger, "~/save", self.on_save)
         self.create_service(Trigger, "~/reset", self.on_reset)
         self.get_logger().info(f"up: {len(self.learner.rules)} rules")
-
-    def _declare(self, cls):
-        values = {}
-        for f in dataclasses.fields(cls):
-            descriptor = ParameterDescriptor(description=f.metadata["doc"], read_only=True)
-            values[f.name] = self.declare_parameter(f.name, f.default, descriptor).value
-        return cls(**values)
 
     def _new_learner(self) -> PartialRuleLearner:
         path = self.config.rules_file

@@ -173,3 +173,22 @@ def test_q_learning_update_by_hand():
     # q = 0.2 + 0.1 * (0.04 + 0.5 * 0.2 - 0.2) = 0.194
     assert learner.q[5, action] == pytest.approx(0.194)
     assert np.count_nonzero(learner.q != 0.2) == 1
+
+
+def test_rule_mirror_follows_increments_with_creations_and_removals():
+    from freegait_learner.conversions import RuleMirror, rule_set_msg
+
+    params = PartialRuleParams(mu=50)
+    learner = PartialRuleLearner(params)
+    mirror = RuleMirror()
+    assert mirror.apply(rule_set_msg(learner.rules, params, 0))
+    removed = 0
+    for k, lr in enumerate(walk(learner, 300), start=1):
+        changed = lr.updated_ids + lr.created_ids
+        removed += len(lr.removed_ids)
+        assert mirror.apply(rule_set_msg(lr.rules, params, k, changed, lr.removed_ids))
+    assert removed > 50
+    for name in RuleSet.ARRAYS:
+        assert np.array_equal(getattr(mirror.rules, name), getattr(learner.rules, name)), name
+    # an increment that skips a slice is refused
+    assert not mirror.apply(rule_set_msg(learner.rules, params, 302, [], []))

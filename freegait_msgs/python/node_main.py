@@ -1,13 +1,26 @@
-"""The ``main()`` of every freegait node (Jazzy: no ``with rclpy.init()``)."""
+"""What every freegait node shares: its ``main()`` (Jazzy: no ``with rclpy.init()``) and the
+declaration of a parameter dataclass."""
 
 from __future__ import annotations
 
+import dataclasses
 import signal
 from collections.abc import Callable
 
 import rclpy
+from rcl_interfaces.msg import ParameterDescriptor
 from rclpy.executors import ExternalShutdownException
 from rclpy.node import Node
+
+
+def declare_parameters(node: Node, cls):
+    """Declare every field of the dataclass ``cls`` as a read-only parameter of ``node`` (its
+    default, and its ``doc`` metadata as the description); return ``cls`` filled with the values."""
+    values = {}
+    for f in dataclasses.fields(cls):
+        descriptor = ParameterDescriptor(description=f.metadata["doc"], read_only=True)
+        values[f.name] = node.declare_parameter(f.name, f.default, descriptor).value
+    return cls(**values)
 
 
 def run_node(

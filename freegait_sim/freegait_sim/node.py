@@ -2,14 +2,12 @@
 
 from __future__ import annotations
 
-import dataclasses
 import sys
 from dataclasses import dataclass
 
 from diagnostic_msgs.msg import DiagnosticArray
 from geometry_msgs.msg import Twist, TwistStamped
 from nav_msgs.msg import OccupancyGrid, Odometry
-from rcl_interfaces.msg import ParameterDescriptor
 from rclpy.exceptions import ParameterException
 from rclpy.node import Node
 from tf2_msgs.msg import TFMessage
@@ -32,7 +30,7 @@ from freegait_msgs.contract import (
     TF_QOS,
 )
 from freegait_msgs.msg import LegStates, Reward, StepCommand
-from freegait_msgs.node_main import run_node
+from freegait_msgs.node_main import declare_parameters, run_node
 from freegait_sim import conversions
 from freegait_sim.hexapod import Hexapod, HexapodParams, param
 from freegait_sim.terrain import TerrainError
@@ -64,22 +62,13 @@ class SimNodeConfig:
             raise ValueError(f"slice_period must be > 0 s, got {self.slice_period}")
 
 
-def _declare(node: Node, cls):
-    """Declare every field of dataclass ``cls`` as a parameter; return the filled instance."""
-    values = {}
-    for f in dataclasses.fields(cls):
-        descriptor = ParameterDescriptor(description=f.metadata["doc"], read_only=True)
-        values[f.name] = node.declare_parameter(f.name, f.default, descriptor).value
-    return cls(**values)
-
-
 class SimNode(Node):
     """Simulated hexapod. See the README for topics and parameters."""
 
     def __init__(self, **kwargs) -> None:
         super().__init__("freegait_sim", **kwargs)
-        self.config = _declare(self, SimNodeConfig)
-        self.hexapod = Hexapod(_declare(self, HexapodParams))
+        self.config = declare_parameters(self, SimNodeConfig)
+        self.hexapod = Hexapod(declare_parameters(self, HexapodParams))
         self.hexapod.reset(seed=self.config.seed)
         self.refused = {"wrong_slice": 0, "bad_cmd_vel": 0, "missed_slices": 0}
         self.pending: StepCommand | None = None
