@@ -5,7 +5,7 @@ import math
 import numpy as np
 import pytest
 
-from freegait_msgs.robot import is_stable
+from freegait_msgs.robot import STABLE_UP_MASKS, is_stable
 from freegait_sim.hexapod import Hexapod, HexapodParams, rear_margin
 from freegait_sim.terrain import Terrain
 
@@ -215,3 +215,24 @@ def test_tripod_on_a_straight_flat_line_matches_the_hand_computation():
     rewards = [hexapod.step(up(*((1, 4, 5), (2, 3, 6))[k % 2]))[1] for k in range(20)]
     assert rewards[0] == pytest.approx(L)
     assert rewards[1:] == pytest.approx([2 * L] * 19)
+
+
+def test_mean_foot_position_is_conserved_unless_a_cut_raises_it():
+    """The balance mechanism's invariant (README, "The learner, measured"): on a straight flat
+    line the mean foot offset along the heading stays the same in a slice whose advance is not cut,
+    and only grows when it is cut, whatever is commanded."""
+    hexapod = Hexapod(HexapodParams(initial_posture="random"))
+    state, _ = hexapod.reset(seed=11)
+    rng = np.random.default_rng(12)
+    cuts = 0
+    for _ in range(2000):
+        before = (state.feet - hexapod.nominal)[:, 0].mean()
+        mask = STABLE_UP_MASKS[rng.integers(len(STABLE_UP_MASKS))]
+        state, _, _, _, info = hexapod.step([bool(mask >> i & 1) for i in range(6)])
+        after = (state.feet - hexapod.nominal)[:, 0].mean()
+        if info["blocked"]:
+            cuts += 1
+            assert after > before - 1e-12
+        else:
+            assert after == pytest.approx(before, abs=1e-12)
+    assert cuts >= 5  # (6 with these seeds: random stable commands rarely cut)
