@@ -8,7 +8,6 @@ the increment on ``freegait/rules`` (plus a full snapshot, latched, on
 
 from __future__ import annotations
 
-import dataclasses
 import sys
 from dataclasses import dataclass
 from pathlib import Path
@@ -20,7 +19,13 @@ from std_srvs.srv import Trigger
 
 from freegait_learner import rulefile
 from freegait_learner.conversions import rule_set_msg
-from freegait_learner.partial_rules import ACTIONS, PartialRuleLearner, PartialRuleParams, features
+from freegait_learner.partial_rules import (
+    ACTIONS,
+    PartialRuleLearner,
+    PartialRuleParams,
+    features,
+    param,
+)
 from freegait_msgs.contract import (
     HISTORY_QOS,
     LATCHED_QOS,
@@ -36,20 +41,14 @@ from freegait_msgs.node_main import declare_parameters, run_node
 from freegait_msgs.robot import up_mask
 
 
-def _param(default, doc: str):
-    return dataclasses.field(default=default, metadata={"doc": doc})
-
-
 @dataclass(frozen=True)
 class LearnerNodeConfig:
     """Node parameters besides the algorithm's (``PartialRuleParams``)."""
 
-    seed: int = _param(0, "Seed of rule creation (the gait node's seed drives the acting).")
-    rules_file: str = _param(
-        "", "Rule file (.yaml/.json) to resume from if it exists, and to save."
-    )
-    save_every: int = _param(0, "Save the rules to rules_file every this many slices; 0: never.")
-    snapshot_every: int = _param(100, "Publish a full snapshot every this many slices [1].")
+    seed: int = param(0, "Seed of rule creation (the gait node's seed drives the acting).")
+    rules_file: str = param("", "Rule file (.yaml/.json) to resume from if it exists, and to save.")
+    save_every: int = param(0, "Save the rules to rules_file every this many slices; 0: never.")
+    snapshot_every: int = param(100, "Publish a full snapshot every this many slices [1].")
 
 
 class LearnerNode(Node):

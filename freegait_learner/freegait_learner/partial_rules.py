@@ -24,7 +24,9 @@ ACTIONS = np.array(STABLE_UP_MASKS, dtype=np.int64)
 """The 18 valid actions as 6-bit up masks."""
 
 
-def _param(default, doc: str):
+def param(default, doc: str):
+    """A parameter field: ``doc`` (meaning, unit, origin) is what YAML comments and node
+    descriptors show."""
     return field(default=default, metadata={"doc": doc})
 
 
@@ -32,26 +34,26 @@ def _param(default, doc: str):
 class PartialRuleParams:
     """Parameters of the learner; each ``doc`` says where the default comes from."""
 
-    gamma: float = _param(
+    gamma: float = param(
         0.5,
         "Discount factor gamma [1] (our choice: learning_curve --gamma 0.9 learns less, README).",
     )
-    alpha: float = _param(
+    alpha: float = param(
         0.05,
         "Floor of the learning rate m = max(alpha, 1/(n+1)), n the rule's updates so far: an "
         "average until 1/(n+1) reaches alpha (SPEC's Venturini averaging; n rather than the "
         "confidence index i, which can drop) [1] (our choice).",
     )
-    beta: float = _param(0.8, "Maximum confidence beta < 1 [1] (JAIR's figure).")
-    eta: float = _param(7.0, "Confidence index at which the confidence reaches beta (JAIR).")
-    tau: int = _param(5, "At most tau new rules per slice (our choice; JAIR names the bound).")
-    mu: int = _param(1000, "Cap on the number of rules mu (our choice).")
-    redundancy: float = _param(
+    beta: float = param(0.8, "Maximum confidence beta < 1 [1] (JAIR's figure).")
+    eta: float = param(7.0, "Confidence index at which the confidence reaches beta (JAIR).")
+    tau: int = param(5, "At most tau new rules per slice (our choice; JAIR names the bound).")
+    mu: int = param(1000, "Cap on the number of rules mu (our choice).")
+    redundancy: float = param(
         0.01,
         "A rule is redundant when a more general rule's value is within this [m] and its error "
         "is not larger (our choice of the test JAIR leaves open).",
     )
-    initial_error: float = _param(
+    initial_error: float = param(
         0.05,
         "Error e of a rule before its first update [m] (our choice: about the largest reward, so "
         "that the first intervals explore).",

@@ -3,25 +3,21 @@ features (4096 situations), the same 18 actions and the same reward. Pure Python
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 
 import numpy as np
 
-from freegait_learner.partial_rules import ACTIONS
-
-
-def _param(default, doc: str):
-    return field(default=default, metadata={"doc": doc})
+from freegait_learner.partial_rules import ACTIONS, param
 
 
 @dataclass(frozen=True)
 class QLearningParams:
     """Parameters of the baseline; each ``doc`` says where the default comes from."""
 
-    gamma: float = _param(0.5, "Discount factor [1] (the same as the partial-rule learner).")
-    alpha: float = _param(0.1, "Learning rate [1] (our choice).")
-    epsilon: float = _param(0.05, "Share of random actions (epsilon-greedy) [1] (our choice).")
-    initial_q: float = _param(
+    gamma: float = param(0.5, "Discount factor [1] (the same as the partial-rule learner).")
+    alpha: float = param(0.1, "Learning rate [1] (our choice).")
+    epsilon: float = param(0.05, "Share of random actions (epsilon-greedy) [1] (our choice).")
+    initial_q: float = param(
         0.15,
         "Initial value of every entry [m]: optimistic (above the largest return, 0.057 / (1 - "
         "gamma) = 0.114), so that every action is tried (our choice).",

@@ -1,9 +1,13 @@
-"""The hand-coded strategies on hand-worked cases (pure: no simulator)."""
+"""Gait state, CCN, allowed legs and the hand-coded strategies on hand-worked cases, including
+the paper's examples (pure: no simulator)."""
+
+import itertools
 
 import pytest
 
-from freegait_gait.rules import apply, ccn, rewrite_towards_ccn3
+from freegait_gait.rules import allowed, apply, ccn, relations, rewrite_towards_ccn3, state_string
 from freegait_gait.strategies import STRATEGIES, Basic, CcnRecovery, Tripod
+from freegait_msgs.robot import is_stable
 
 DOWN = [False] * 6
 
@@ -86,3 +90,40 @@ def test_ccn_recovery_drops_virtual_relations_once_the_real_state_has_ccn3():
 @pytest.mark.parametrize("name", sorted(STRATEGIES))
 def test_strategies_are_registered_by_name(name):
     assert STRATEGIES[name].name == name
+
+
+@pytest.mark.parametrize(
+    ("rels", "expected_ccn", "expected_legs"),
+    [
+        ("><<><>", 3, [3, 6]),  # the paper's 1>2<4<6>5<3>1: legs 3 and 6 may step
+        ("<><><>", 3, [2, 3, 6]),  # the paper's <><><>: legs 2, 6 and 3 may step
+        ("><><><", 3, [1, 4, 5]),  # the other tripod
+        (">><<><", 3, [1, 5]),  # 1>2>4<6<5>3<1
+        ("<<><>>", 3, [4, 5]),  # 1<2<4>6<5>3>1
+        ("<<<>>>", 3, [6]),
+        (">>><<<", 3, [1]),
+        ("<><>>>", 2, [2, 6]),
+        ("<>>>>>", 1, [2]),
+    ],
+)
+def test_ccn_and_allowed_legs(rels, expected_ccn, expected_legs):
+    assert ccn(rels) == expected_ccn
+    assert legs(allowed(rels)) == expected_legs
+
+
+def test_relations_from_rear_margins_paper_example():
+    # 1>2<4<6>5<3>1: 2 nearer than 1? no (1>2 means 1 nearer), 4 nearer than 2, 6 nearer than 4,
+    # 6 nearer than 5, 3 nearer than 5, 3 nearer than 1. Order nearest-first: 6, 3, 4, 1, 2, 5
+    # gives 1(4th)>2(5th), 2<4(3rd), 4<6(1st), 6>5(6th), 5<3(2nd), 3>1.
+    rels = relations(margins_for([6, 3, 4, 1, 2, 5]))
+    assert rels == "><<><>" and state_string(rels) == "1>2<4<6>5<3>1"
+
+
+def test_equal_margins_break_ties_by_leg_number():
+    assert relations([0.03] * 6) == ">>><<<"
+    assert legs(allowed(">>><<<")) == [1]
+
+
+def test_allowed_legs_always_obey_the_stability_rule():
+    for symbols in itertools.product("<>", repeat=6):
+        assert is_stable(allowed("".join(symbols)))
