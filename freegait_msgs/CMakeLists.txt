@@ -11,14 +11,13 @@ rosidl_generate_interfaces(${PROJECT_NAME}
   "msg/StepCommand.msg"
   "msg/Reward.msg"
   "msg/GaitState.msg"
-  "msg/Rule.msg"
   "msg/RuleSet.msg"
   DEPENDENCIES std_msgs
 )
 
 # Pure-Python modules shipped inside the generated Python package: freegait_msgs.robot (robot
 # knowledge, standard library only), freegait_msgs.params (documented dataclass fields, standard
-# library only), freegait_msgs.checks (what makes a message usable, standard library only),
+# library only), freegait_msgs.checks (what makes a message usable: numpy),
 # freegait_msgs.workspace (the feet's workspaces and support directions: numpy),
 # freegait_msgs.contract (topic names and QoS) and freegait_msgs.node_main (the main() of every
 # node). Plain install(): rosidl_generator_py on Jazzy installs the package itself

@@ -7,7 +7,7 @@ import math
 import pytest
 
 from freegait_msgs import checks
-from freegait_msgs.msg import LegStates, Reward, Rule, RuleSet, StepCommand
+from freegait_msgs.msg import LegStates, Reward, RuleSet, StepCommand
 
 GOOD_STATES = dict(
     slice=3, heading=0.5, turn=0.0, lifted=[True, False, False, True, True, False],
@@ -59,15 +59,17 @@ def test_step_command():
     assert "characters" in checks.step_command(StepCommand(strategy="x" * 65))
 
 
-def rule(**change) -> Rule:
-    return Rule(**(dict(id=5, view_mask=3, view_values=1, command_mask=2, command_values=2,
-                        q=0.04, e=0.01, confidence_index=3, updates=4) | change))  # fmt: skip
+def rule(**change) -> dict:
+    return dict(ids=5, view_mask=3, view_values=1, command_mask=2, command_values=2, q=0.04,
+                e=0.01, confidence_index=3, updates=4) | change  # fmt: skip
 
 
 def rule_set(rules, **change) -> RuleSet:
-    good = dict(slice=9, snapshot=False, rules=rules, removed_ids=[7], empty_rule_error=0.01,
-                beta=0.8, eta=7.0)  # fmt: skip
-    return RuleSet(**(good | change))
+    """A RuleSet of ``rules`` (one dict of fields each), its arrays filled rule by rule."""
+    arrays = {field: [r[field] for r in rules] for field in rule()}
+    good = dict(slice=9, snapshot=False, removed_ids=[7], empty_rule_error=0.01, beta=0.8,
+                eta=7.0)  # fmt: skip
+    return RuleSet(**(arrays | good | change))
 
 
 @pytest.mark.parametrize(
@@ -77,10 +79,11 @@ def rule_set(rules, **change) -> RuleSet:
         (rule_set([rule(view_mask=1 << 12)]), "beyond its field"),
         (rule_set([rule(command_mask=1 << 6)]), "beyond its field"),
         (rule_set([rule(view_values=4)]), "outside its mask"),
-        (rule_set([rule(q=math.nan)]), "q nan"),
-        (rule_set([rule(e=-1.0)]), "e -1.0"),
+        (rule_set([rule(q=math.nan)]), "rule 5: q or e not finite"),
+        (rule_set([rule(), rule(ids=6, e=-1.0)]), "rule 6: q or e not finite, or e negative"),
         (rule_set([rule(confidence_index=-1)]), "negative confidence"),
         (rule_set([rule(), rule()]), "duplicate rule ids"),
+        (rule_set([rule(), rule(ids=6)], q=[0.04]), "different lengths"),
         (rule_set([rule()], beta=1.0), "beta"),
         (rule_set([rule()], empty_rule_error=math.inf), "empty rule error"),
         (rule_set([rule()], removed_ids=list(range(checks.MAX_RULES + 1))), "too many"),
@@ -88,7 +91,7 @@ def rule_set(rules, **change) -> RuleSet:
         (rule_set([rule()], snapshot=True, removed_ids=[]), "without the empty rule"),
         (
             rule_set(
-                [rule(id=0, view_mask=0, view_values=0, command_mask=0, command_values=0)],
+                [rule(ids=0, view_mask=0, view_values=0, command_mask=0, command_values=0)],
                 snapshot=True,
                 removed_ids=[],
             ),
@@ -96,7 +99,7 @@ def rule_set(rules, **change) -> RuleSet:
         ),  # fmt: skip
         (
             rule_set(
-                [rule(id=0, view_mask=0, view_values=0, command_mask=0, command_values=0)],
+                [rule(ids=0, view_mask=0, view_values=0, command_mask=0, command_values=0)],
                 snapshot=True,
             ),
             "snapshot with removed ids",

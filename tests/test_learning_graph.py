@@ -117,7 +117,7 @@ def test_save_reset_services_and_snapshot_for_late_joiners(graph, tmp_path):
     assert len(rulefile.load(path)) == int(saved.message.split()[1])
     reset = call("reset")
     assert reset.success
-    graph.spin_until(lambda: any(len(m.rules) == 37 for m in late))  # the initial controller
+    graph.spin_until(lambda: any(len(m.ids) == 37 for m in late))  # the initial controller
 
 
 def test_frozen_rules_run_the_learned_gait_without_learning(graph, tmp_path):
@@ -151,7 +151,7 @@ def test_frozen_rules_run_the_learned_gait_without_learning(graph, tmp_path):
     assert [commands[k] for k in range(slices)] == [up_mask(u) for u in reference.up]
     assert [watch.rewards[k].advance for k in range(slices)] == reference.advance.tolist()
     # nothing learned, nothing saved over the file
-    assert messages and all(not m.rules and not m.removed_ids for m in messages)
+    assert messages and all(not m.ids and not m.removed_ids for m in messages)
     loaded = rulefile.load(path)
     assert np.array_equal(loaded.q, trained.rules.q) and len(loaded) == len(trained.rules)
 
@@ -193,7 +193,7 @@ def test_the_learner_passes_held_slices_with_empty_increments(graph):
         graph.spin_until(lambda k=k: learner.next == k + 1)
     graph.spin_until(lambda: len(increments) == 5)
     assert [m.slice for m in increments] == [1, 2, 3, 4, 5]
-    assert all(not m.rules and not m.removed_ids for m in increments)
+    assert all(not m.ids and not m.removed_ids for m in increments)
     assert int(learner.learner.rules.updates[0]) == 0  # nothing learned
 
 

@@ -33,7 +33,7 @@ from freegait_msgs.contract import (
     RULES_SNAPSHOT,
     STEP_COMMAND,
 )
-from freegait_msgs.msg import LegStates, Reward, Rule, RuleSet, StepCommand
+from freegait_msgs.msg import LegStates, Reward, RuleSet, StepCommand
 from freegait_msgs.robot import is_stable
 from freegait_sim.node import SimNode
 
@@ -118,19 +118,17 @@ class Fuzzer(Node):
         )  # fmt: skip
 
     def _rule_set(self, snapshot: bool) -> RuleSet:
-        ids = self.rng.integers(0, 50, int(self.rng.choice([0, 1, 40])))
-        rules = [
-            Rule(
-                id=int(i), view_mask=int(self.rng.integers(0, 2**16)),
-                view_values=int(self.rng.integers(0, 2**16)),
-                command_mask=int(self.rng.integers(0, 2**8)),
-                command_values=int(self.rng.integers(0, 2**8)), q=self.number(), e=self.number(),
-                confidence_index=int(self.rng.integers(-5, 50)), updates=7,
-            )
-            for i in ids
-        ]  # fmt: skip
+        n = int(self.rng.choice([0, 1, 40]))
+        ints = {"ids": 50, "view_mask": 2**16, "view_values": 2**16, "command_mask": 2**8,
+                "command_values": 2**8, "updates": 9}  # fmt: skip
+        rules = {field: [int(v) for v in self.rng.integers(0, high, n)]
+                 for field, high in ints.items()}  # fmt: skip
+        rules["confidence_index"] = [int(v) for v in self.rng.integers(-5, 50, n)]
+        # now and then one array longer than the others
+        long = int(self.rng.random() < 0.1)
+        rules["q"], rules["e"] = [self.number() for _ in range(n + long)], [0.01] * n
         return RuleSet(
-            slice=self.slice_(), snapshot=snapshot, rules=rules,
+            slice=self.slice_(), snapshot=snapshot, **rules,
             # now and then more removed ids than any rule set holds: an oversized array
             removed_ids=self.rng.integers(0, 50, 200_000 if self.rng.random() < 0.05 else 3),
             empty_rule_error=self.number(), beta=float(self.rng.choice([0.8, 1.5, math.nan])),
@@ -218,7 +216,7 @@ def test_a_killed_learner_is_respawned_and_resumes_from_its_file(graph, tmp_path
         listener = graph.add(Node, node_name="rules_listener")
 
         def on_rules(msg: RuleSet) -> None:
-            learned.extend(r.updates for r in msg.rules if r.id == 0)
+            learned.extend(u for i, u in zip(msg.ids, msg.updates, strict=True) if i == 0)
 
         listener.create_subscription(RuleSet, RULES, on_rules, RULES_QOS)
         graph.spin_until(
@@ -239,8 +237,9 @@ def test_a_killed_learner_is_respawned_and_resumes_from_its_file(graph, tmp_path
     finally:
         code, out = stop(launcher)
     assert "learner_node exited with -9, respawning" in out and f"resuming from {rules_file}" in out
-    # the file it resumed from had lost at most save_every slices; the new learner went on from it
-    assert at_kill - save_every <= in_file <= at_kill
+    # the file it resumed from had lost at most save_every of the slices seen learned (the file
+    # can be ahead of them: it is saved before the rules go out, and this listener lags behind)
+    assert at_kill - save_every <= in_file
 
     assert all(is_stable(s.lifted) for s in watch.states.values())
     assert all(is_stable(r.executed) for r in watch.rewards.values())
@@ -307,6 +306,6 @@ def test_a_foreign_unstable_command_is_refused_and_never_learned(graph):
     graph.spin_until(lambda: watch.executed(live + 30), timeout=30)  # the graph goes on
     # the held slice reached no rule: the learner passed it with an empty increment
     passed = increments[live + 1]
-    assert not passed.rules and not passed.removed_ids
-    assert increments[live + 2].rules  # and learned from the next one, executed by the gait
+    assert not passed.ids and not passed.removed_ids
+    assert increments[live + 2].ids  # and learned from the next one, executed by the gait
     assert all(is_stable(s.lifted) for s in watch.states.values())

@@ -204,7 +204,8 @@ class GaitNode(Node):
         command.header.stamp = self.get_clock().now().to_msg()
         self.answered = (msg, command)
         self.pub_command.publish(command)
-        self.pub_state.publish(gait_state_msg(msg, decision, self.strategy.name))
+        if self.pub_state.get_subscription_count():  # built only for someone (a slice's cost)
+            self.pub_state.publish(gait_state_msg(msg, decision, self.strategy.name))
 
 
 def main(args: list[str] | None = None) -> int:

@@ -3,30 +3,21 @@ keeps up to date from those messages. No rclpy."""
 
 from __future__ import annotations
 
+import array
+
 import numpy as np
 from builtin_interfaces.msg import Time
 from std_msgs.msg import Header
 
 from freegait_learner.partial_rules import PartialRuleParams, RuleSet
-from freegait_msgs.msg import Rule
 from freegait_msgs.msg import RuleSet as RuleSetMsg
 
 
-def rule_msgs(rules: RuleSet, rows) -> list[Rule]:
-    return [
-        Rule(
-            id=int(rules.ids[k]),
-            view_mask=int(rules.view_mask[k]),
-            view_values=int(rules.view_values[k]),
-            command_mask=int(rules.command_mask[k]),
-            command_values=int(rules.command_values[k]),
-            q=float(rules.q[k]),
-            e=float(rules.e[k]),
-            confidence_index=int(rules.i[k]),
-            updates=int(rules.updates[k]),
-        )
-        for k in rows
-    ]
+def _array(column: np.ndarray, typecode: str) -> array.array:
+    """A RuleSet field: the column's values as the message's array type, copied in one go."""
+    out = array.array(typecode)
+    out.frombytes(np.ascontiguousarray(column, dtype=out.typecode).tobytes())
+    return out
 
 
 def rule_set_msg(
@@ -41,13 +32,14 @@ def rule_set_msg(
     ids removed since the previous message. ``stamp``: when it is published (it orders the
     messages, see ``RuleMirror.stale``)."""
     snapshot = changed_ids is None
-    rows = range(len(rules)) if snapshot else np.flatnonzero(np.isin(rules.ids, changed_ids))
+    rows = slice(None) if snapshot else np.flatnonzero(np.isin(rules.ids, changed_ids))
     return RuleSetMsg(
         header=Header(stamp=stamp),
         slice=slice_,
         snapshot=snapshot,
-        rules=rule_msgs(rules, rows),
-        removed_ids=[] if snapshot else list(removed_ids or []),
+        ids=_array(rules.ids[rows], "I"),
+        **{f: _array(getattr(rules, a)[rows], code) for f, (a, code) in _FIELDS.items()},
+        removed_ids=_array(np.asarray([] if snapshot else removed_ids or [], np.int64), "I"),
         empty_rule_error=float(rules.e[0]),
         beta=params.beta,
         eta=params.eta,
@@ -59,16 +51,16 @@ EVALUATION = ("descend", "fading", "command_winners", "tie_break")
 """The learner's parameters that decide how actions are evaluated, carried by every RuleSet (with
 beta and eta) so that an acting node evaluates exactly as the learner does."""
 
-# Rule message field -> RuleSet array.
+# RuleSet message field -> rule set array and the message's array type code.
 _FIELDS = {
-    "view_mask": "view_mask",
-    "view_values": "view_values",
-    "command_mask": "command_mask",
-    "command_values": "command_values",
-    "q": "q",
-    "e": "e",
-    "confidence_index": "i",
-    "updates": "updates",
+    "view_mask": ("view_mask", "H"),
+    "view_values": ("view_values", "H"),
+    "command_mask": ("command_mask", "B"),
+    "command_values": ("command_values", "B"),
+    "q": ("q", "d"),
+    "e": ("e", "d"),
+    "confidence_index": ("i", "i"),
+    "updates": ("updates", "I"),
 }
 
 
@@ -118,10 +110,10 @@ class RuleMirror:
         return True
 
     def _take(self, msg: RuleSetMsg) -> None:
-        ids = np.array([r.id for r in msg.rules], dtype=np.int64)
+        ids = np.asarray(msg.ids, dtype=np.int64)
         cols = {
-            attr: np.array([getattr(r, field) for r in msg.rules], dtype=_dtype(attr))
-            for field, attr in _FIELDS.items()
+            attr: np.asarray(getattr(msg, field), dtype=_dtype(attr))
+            for field, (attr, _) in _FIELDS.items()
         }
         if not msg.snapshot:  # keep the rules neither changed nor removed, add the changed ones
             old = self.rules

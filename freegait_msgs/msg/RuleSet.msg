@@ -4,7 +4,23 @@
 std_msgs/Header header    # stamp: when it was published (learner clock); it orders both topics
 uint64 slice              # the rules to act on slice `slice` (learned from the slices before it)
 bool snapshot             # true: rules is the whole set (removed_ids empty); false: an increment
-Rule[] rules              # rules created or updated (full set when snapshot)
+# The rules created or updated (the full set when snapshot), one per index k of the arrays below
+# (all of one length). Rule k (Porta & Celaya, JAIR 23, 2005): if the view holds, executing an
+# action that contains the command returns on average q[k]. Features (bit b of the view masks):
+#   bit 2*(leg-1)     : the leg is lifted
+#   bit 2*(leg-1) + 1 : the leg is nearer to its rear border than its clockwise neighbour
+# Elementary actions (bit leg-1 of the command masks): leg up (1) or down (0) for the slice.
+# Arrays rather than one message per rule: a sequence of numbers is copied in one go, a message per
+# rule is built and read field by field in Python (most of the learning graph's time; README).
+uint32[] ids              # identifier, unique within a rule set, stable while the rule lives
+uint16[] view_mask        # which of the 12 features the view tests
+uint16[] view_values      # required feature values (only bits set in view_mask matter)
+uint8[] command_mask      # which legs the command sets
+uint8[] command_values    # 1 = up, 0 = down (only bits set in command_mask matter)
+float64[] q               # value: predicted return of actions in accordance with the rule [m]
+float64[] e               # error: running mean absolute deviation of the return from q [m]
+int32[] confidence_index  # i, grows when a target falls inside the rule's interval
+uint32[] updates          # number of statistics updates received
 uint32[] removed_ids      # ids of rules eliminated since the previous message
 float64 empty_rule_error  # e of the empty rule (the global error used to blend the others) [m]
 float64 beta              # maximum confidence of the confidence function c = f(i) [1]

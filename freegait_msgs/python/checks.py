@@ -3,14 +3,17 @@
 Every node runs what it takes from a topic through these checks and drops what fails them, with a
 throttled warning and a counter (``InputGuard`` in ``node_main``), never an exception. Each check
 returns None for a usable message, else the reason in a few words. They read only message fields
-(standard library only, plus the stability rule): what a node may additionally require from the
-order of slices (duplicates, slices far ahead) it checks itself, against its own state.
+(the standard library, numpy for the rule arrays, and the stability rule): what a node may
+additionally require from the order of slices (duplicates, slices far ahead) it checks itself,
+against its own state.
 """
 
 from __future__ import annotations
 
 import math
 from collections.abc import Iterable
+
+import numpy as np
 
 from freegait_msgs.robot import unstable_pairs
 
@@ -27,6 +30,11 @@ SLICE_WINDOW = 1000
 robot publishes its state before anything of the slice."""
 
 FEATURE_BITS, LEG_BITS = 12, 6
+RULE_FIELDS = (
+    "view_mask", "view_values", "command_mask", "command_values", "q", "e", "confidence_index",
+    "updates",
+)  # fmt: skip
+"""The RuleSet arrays that run beside ``ids``, one entry per rule."""
 
 
 def _finite(values: Iterable[float]) -> bool:
@@ -76,27 +84,32 @@ def reward(msg) -> str | None:
 
 def rule_set(msg) -> str | None:
     """A ``freegait_msgs/RuleSet`` that can be mirrored and evaluated."""
-    if len(msg.rules) > MAX_RULES or len(msg.removed_ids) > MAX_RULES:
-        return f"{len(msg.rules)} rules / {len(msg.removed_ids)} removed ids: too many"
+    n = len(msg.ids)
+    if n > MAX_RULES or len(msg.removed_ids) > MAX_RULES:
+        return f"{n} rules / {len(msg.removed_ids)} removed ids: too many"
+    if any(len(getattr(msg, field)) != n for field in RULE_FIELDS):
+        return "rule arrays of different lengths"
     if not (0.0 < msg.beta < 1.0 and msg.eta > 0.0 and math.isfinite(msg.eta)):
         return f"beta {msg.beta} / eta {msg.eta} out of range"
     if not (math.isfinite(msg.empty_rule_error) and msg.empty_rule_error >= 0.0):
         return f"empty rule error {msg.empty_rule_error}"
-    ids = [r.id for r in msg.rules]
-    if len(set(ids)) != len(ids):
+    ids = np.asarray(msg.ids)
+    if len(np.unique(ids)) != n:
         return "duplicate rule ids"
-    for r in msg.rules:
-        if r.view_mask >> FEATURE_BITS or r.command_mask >> LEG_BITS:
-            return f"rule {r.id}: mask bits beyond its field"
-        if r.view_values & ~r.view_mask or r.command_values & ~r.command_mask:
-            return f"rule {r.id}: values outside its mask"
-        if not (math.isfinite(r.q) and math.isfinite(r.e) and r.e >= 0.0):
-            return f"rule {r.id}: q {r.q} / e {r.e}"
-        if r.confidence_index < 0:
-            return f"rule {r.id}: negative confidence index"
+    view_mask, view_values = np.asarray(msg.view_mask), np.asarray(msg.view_values)
+    command_mask, command_values = np.asarray(msg.command_mask), np.asarray(msg.command_values)
+    q, e = np.asarray(msg.q), np.asarray(msg.e)
+    for bad, what in (
+        ((view_mask >> FEATURE_BITS) | (command_mask >> LEG_BITS), "mask bits beyond its field"),
+        ((view_values & ~view_mask) | (command_values & ~command_mask), "values outside its mask"),
+        (~(np.isfinite(q) & np.isfinite(e) & (e >= 0.0)), "q or e not finite, or e negative"),
+        (np.asarray(msg.confidence_index) < 0, "negative confidence index"),
+    ):
+        if bad.any():
+            return f"rule {ids[np.flatnonzero(bad)[0]]}: {what}"
     if msg.snapshot:
-        empty = [r for r in msg.rules if r.id == 0]
-        if not empty or empty[0].view_mask or empty[0].command_mask:
+        empty = np.flatnonzero(ids == 0)
+        if not len(empty) or view_mask[empty[0]] or command_mask[empty[0]]:
             return "snapshot without the empty rule (id 0)"
         if msg.removed_ids:
             return "snapshot with removed ids"
