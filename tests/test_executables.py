@@ -237,8 +237,8 @@ def test_graph_bench_measures_the_round_trip_and_the_graphs_against_it(tmp_path,
 def test_graph_bench_fleet_counts_each_robots_slices(tmp_path, domain_id):
     out = tmp_path / "bench.json"
     bench = start("freegait_gait", "graph_bench", "--fleet", "2", "--learned", "1500", "--window",
-                  "100", "--level", "0", "--domain", str(domain_id), "--out", str(out),
-                  domain=domain_id)  # fmt: skip
+                  "100", "--level", "0", "--period", "0.01", "--domain", str(domain_id),
+                  "--out", str(out), domain=domain_id)  # fmt: skip
     text, _ = bench.communicate(timeout=240)
     assert bench.returncode == 0, text
     (summary,) = json.loads(out.with_name("fleet.json").read_text()).values()
@@ -246,3 +246,5 @@ def test_graph_bench_fleet_counts_each_robots_slices(tmp_path, domain_id):
     assert sum(per_robot) == 1500 and min(per_robot) > 0, per_robot  # both robots walked
     assert summary["slices_to_level"] == 100  # level 0 holds at the first full window
     assert sorted(map(int, summary["curve"])) == [375, 750, 1125, 1500]
+    # realtime: each robot a slice every 10 ms, so at most 200 slices/s for the two
+    assert 100 < summary["slices_per_s"] < 210, summary["slices_per_s"]

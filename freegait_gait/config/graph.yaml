@@ -6,10 +6,9 @@
 # exits is left stopped and the others go on. The robot (sim or hardware driver) is required and
 # not respawned: a robot that went away needs a person; the gait and learner nodes come back.
 nodes:
-  - package: freegait_sim
-    executable: sim_node
-    parameters: config/sim.yaml
-    required: true
+  # The robot, on one line: the sim, or the hardware driver with this line in its place
+  #   - {package: freegait_driver, executable: driver_node, parameters: config/driver.yaml, required: true}
+  - {package: freegait_sim, executable: sim_node, parameters: config/sim.yaml, required: true}
   - package: freegait_gait
     executable: gait_node
     parameters: config/gait.yaml

@@ -7,11 +7,9 @@
 # robots' namespaces (parameter robots); remap: topic remappings of the node.
 robots: 2
 nodes:
-  - package: freegait_sim
-    executable: sim_node
-    parameters: config/sim.yaml
-    per_robot: true
-    required: true
+  # The robots, on one line: sims, or hardware drivers with this line in its place
+  #   - {package: freegait_driver, executable: driver_node, parameters: config/driver.yaml, per_robot: true, required: true}
+  - {package: freegait_sim, executable: sim_node, parameters: config/sim.yaml, per_robot: true, required: true}
   - package: freegait_gait
     executable: gait_node
     parameters: config/gait_fleet.yaml

@@ -3,10 +3,9 @@
 # ros2 launch freegait_gait freegait.launch.py graph:=graph_learning.yaml
 # Supervision as in graph.yaml; a respawned learner resumes from its rules_file (learner.yaml).
 nodes:
-  - package: freegait_sim
-    executable: sim_node
-    parameters: config/sim.yaml
-    required: true
+  # The robot, on one line: the sim, or the hardware driver with this line in its place
+  #   - {package: freegait_driver, executable: driver_node, parameters: config/driver.yaml, required: true}
+  - {package: freegait_sim, executable: sim_node, parameters: config/sim.yaml, required: true}
   - package: freegait_gait
     executable: gait_node
     parameters: config/gait_learned.yaml

@@ -4,6 +4,7 @@ measured in the same run (issue: the lockstep graph should run near the DDS limi
     graph_bench [--seconds 10] [--out out/bench.json]
     graph_bench --soak 200000        # the learning graph for that many slices: memory, rate
     graph_bench --fleet 1 2 4        # one learner, N robots: learning against slices and time
+    graph_bench --fleet 1 2 4 --period 0.02   # the same, robots in realtime mode (50 Hz)
 
 A lockstep slice is one round trip: the robot publishes its leg states, the gait answers with a
 step command. The baseline is exactly that round trip between two bare rclpy processes, with the
@@ -17,7 +18,9 @@ slices on ``freegait/leg_states``. Each figure is slices (or round trips) per se
 scenario) and records every robot's rewards until the robots together have executed
 ``--learned`` slices: the advance against the total slices learned (the moving mean over the
 fleet's last ``--window`` slices, in the order they arrived), and the wall-clock time, from the
-first slice, until that mean first reaches ``--level``.
+first slice, until that mean first reaches ``--level``. In lockstep (the default) every robot
+runs as fast as the machine lets it, so on a machine with fewer cores than processes robots share
+the CPU; ``--period`` runs them in realtime mode, as real robots run, each at its own fixed rate.
 """
 
 from __future__ import annotations
@@ -203,11 +206,13 @@ def graph_rate(graph: str, domain: int, seconds: float, warmup: float) -> float:
         _stop(launcher)
 
 
-def fleet_run(domain: int, robots: int, learned: int) -> list[tuple[float, int, float]]:
+def fleet_run(
+    domain: int, robots: int, learned: int, params: list[Path]
+) -> list[tuple[float, int, float]]:
     """The rewards of a fleet of ``robots`` until ``learned`` slices in all."""
     session = Session(domain)
     recorder = session.add(lambda **kw: FleetRewards(robot_names(robots), **kw))
-    launcher = launch("graph_fleet.yaml", [CONFIG / "experiment.yaml"], domain,
+    launcher = launch("graph_fleet.yaml", [CONFIG / "experiment.yaml", *params], domain,
                       ("--robots", str(robots)))  # fmt: skip
     try:
         deadline = time.monotonic() + 120.0
@@ -337,6 +342,8 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--learned", type=int, default=20000, help="fleet: slices in all")
     parser.add_argument("--window", type=int, default=2000, help="fleet: moving-mean slices")
     parser.add_argument("--level", type=float, default=30.0, help="fleet: level [mm/slice]")
+    parser.add_argument("--period", type=float, metavar="SECONDS",
+                        help="fleet: robots in realtime mode, a slice every SECONDS")  # fmt: skip
     parser.add_argument("--pong", action="store_true", help=argparse.SUPPRESS)
     args = parser.parse_args(argv)
     if args.pong:  # the baseline's second process
@@ -347,14 +354,25 @@ def main(argv: list[str] | None = None) -> int:
     args.out.parent.mkdir(parents=True, exist_ok=True)
     if args.fleet:
         marks = [args.learned * q // 4 for q in (1, 2, 3, 4)]
+        params, mode = [], "lockstep"
+        if args.period:  # the robots as real ones run: a slice every period, whoever is late
+            mode = f"realtime, a slice every {args.period} s"
+            params = [args.out.with_name("fleet_realtime.yaml")]
+            params[0].write_text(
+                "/**/freegait_sim:\n  ros__parameters:\n    mode: realtime\n"
+                f"    slice_period: {args.period}\n"
+            )
         summaries = {
             n: fleet_summary(
-                fleet_run(args.domain, n, args.learned), args.window, args.level / 1000, marks
+                fleet_run(args.domain, n, args.learned, params),
+                args.window,
+                args.level / 1000,
+                marks,
             )  # fmt: skip
             for n in args.fleet
         }
-        print(f"graph_fleet.yaml, robot i on seed i, {args.learned} slices learned in all, "
-              f"moving mean over {args.window}\n")  # fmt: skip
+        print(f"graph_fleet.yaml, robot i on seed i, {mode}, {args.learned} slices learned in "
+              f"all, moving mean over {args.window}\n")  # fmt: skip
         print("\n".join(fleet_table(summaries, args.level / 1000)))
         args.out.with_name("fleet.json").write_text(json.dumps(summaries, indent=2))
         return 0

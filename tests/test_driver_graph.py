@@ -1,0 +1,66 @@
+"""The hardware driver in place of the sim: the hand-coded and the learning graph, from their own
+graph files with the robot's one line changed, run with freegait_driver (over its sim-backed
+hardware) as processes over DDS."""
+
+from __future__ import annotations
+
+import signal
+from pathlib import Path
+
+import pytest
+from ament_index_python.packages import get_package_share_directory
+from conftest import Driver, start
+from rclpy.node import Node
+
+from freegait_msgs.contract import RULES, RULES_QOS
+from freegait_msgs.msg import RuleSet
+from freegait_msgs.robot import is_stable
+
+CONFIG = Path(get_package_share_directory("freegait_gait")) / "config"
+SIM = (
+    "  - {package: freegait_sim, executable: sim_node, parameters: config/sim.yaml, required: true}"
+)
+DRIVER = (
+    "  - {package: freegait_driver, executable: driver_node, parameters: config/driver.yaml, "
+    "required: true}"
+)
+
+
+@pytest.mark.parametrize("graph_file", ["graph.yaml", "graph_learning.yaml"])
+def test_the_driver_runs_the_graph_in_place_of_the_sim(graph, tmp_path, graph_file):
+    learning = graph_file == "graph_learning.yaml"
+    lines = (CONFIG / graph_file).read_text().splitlines()
+    changed = [DRIVER if line == SIM else line for line in lines]
+    assert sum(a != b for a, b in zip(lines, changed, strict=True)) == 1  # one line changed
+    path = tmp_path / graph_file
+    path.write_text("\n".join(changed) + "\n")
+    launcher = start(
+        "freegait_gait", "launch_graph", "--graph", str(path),
+        "--params", str(CONFIG / "experiment.yaml"), domain=graph.domain,
+    )  # fmt: skip
+    learned: list[int] = []  # the empty rule's updates (one per slice learned), each increment
+    try:
+        watch = graph.add(Driver)
+        listener = graph.add(Node, node_name="rules_listener")
+        listener.create_subscription(
+            RuleSet,
+            RULES,
+            lambda m: learned.extend(u for i, u in zip(m.ids, m.updates, strict=True) if i == 0),
+            RULES_QOS,
+        )
+        # (this listener may discover the learner late: it gets the last 100 increments then)
+        graph.spin_until(
+            lambda: len(watch.rewards) >= 400 and (max(learned, default=0) >= 300 or not learning),
+            timeout=90,
+        )
+        names = watch.get_node_names()
+    finally:
+        launcher.send_signal(signal.SIGINT)
+        out, _ = launcher.communicate(timeout=60)
+    assert launcher.returncode == 0, out
+    assert "freegait_driver" in names and "freegait_sim" not in names
+    late = [watch.rewards[k] for k in sorted(watch.rewards)[-200:]]
+    assert sum(r.advance for r in late) > 0.5  # it walks: 2.5 mm/slice or more
+    assert all(is_stable(s.lifted) for s in watch.states.values())
+    assert all(is_stable(r.executed) for r in watch.rewards.values())
+    assert bool(learned) == learning  # the learner learned the driver's slices
