@@ -17,7 +17,7 @@ slices on ``freegait/leg_states``. Each figure is slices (or round trips) per se
 ``--fleet`` starts graph_fleet.yaml with each robot count in turn (robot i on seed i, the paper's
 scenario) and records every robot's rewards until the robots together have executed
 ``--learned`` slices: the advance against the total slices learned (the moving mean over the
-fleet's last ``--window`` slices, in the order they arrived), and the wall-clock time, from the
+fleet's last ``--window`` slices, in the order the robots executed them), and the time, from the
 first slice, until that mean first reaches ``--level``. In lockstep (the default) every robot
 runs as fast as the machine lets it, so on a machine with fewer cores than processes robots share
 the CPU; ``--period`` runs them in realtime mode, as real robots run, each at its own fixed rate.
@@ -98,8 +98,9 @@ class Counter(Node):
 
 
 class FleetRewards(Node):
-    """An outside subscriber to every robot's rewards: (wall-clock time, robot, advance [m]) of
-    each slice, once, in the order they arrive."""
+    """An outside subscriber to every robot's rewards: (time, robot, advance [m]) of each slice,
+    once. The time is the reward's stamp, when the robot executed the slice (by arrival, the
+    slices a late subscriber gets from the history would all count as arriving at once)."""
 
     def __init__(self, names: list[str], **kwargs) -> None:
         super().__init__("bench_fleet", **kwargs)
@@ -115,7 +116,8 @@ class FleetRewards(Node):
     def on_reward(self, robot: int, msg: Reward) -> None:
         if (robot, msg.slice) not in self.seen:
             self.seen.add((robot, msg.slice))
-            self.log.append((time.monotonic(), robot, msg.advance))
+            stamp = msg.header.stamp.sec + msg.header.stamp.nanosec * 1e-9
+            self.log.append((stamp, robot, msg.advance))
 
 
 def _run(cmd: list[str], domain: int) -> subprocess.Popen:
@@ -223,7 +225,7 @@ def fleet_run(
                 last, deadline = len(recorder.log), time.monotonic() + 120.0
             elif time.monotonic() > deadline:
                 raise RuntimeError(f"fleet of {robots} stalled at {last} slices")
-        return recorder.log[:learned]
+        return sorted(recorder.log)[:learned]  # in the order the robots executed them
     finally:
         session.close()
         _stop(launcher)
