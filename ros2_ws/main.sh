@@ -42,7 +42,8 @@ echo "== 3. step sequence diagram from the posture of Fig. 2, hand-coded and lea
 "$ws/run" freegait_learner step_diagram --strategies basic ccn learned --out "$out/step_diagram.png"
 
 echo "== 4. learning online from scratch (out/learning_curve.png)"
-"$ws/run" freegait_learner learning_curve --out "$out/learning_curve.png" | tee "$out/learning.md"
+"$ws/run" freegait_learner learning_curve --lookahead-slices 300 --out "$out/learning_curve.png" \
+  | tee "$out/learning.md"
 
 echo "== 5. the learning graph over DDS on the paper's scenario, recorded (out/bag)"
 rm -rf "$out/bag"
