@@ -13,6 +13,7 @@ from pathlib import Path
 
 import pytest
 import rclpy
+from ament_index_python.packages import get_package_share_directory
 from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus
 from geometry_msgs.msg import Twist
 from nav_msgs.msg import OccupancyGrid, Odometry
@@ -39,6 +40,8 @@ from freegait_msgs.msg import GaitState, LegStates, Reward, StepCommand
 from freegait_sim.node import DIAGNOSTIC_NAME as SIM_DIAGNOSTICS
 
 TOP = Path(__file__).resolve().parent.parent
+CONFIG = Path(get_package_share_directory("freegait_gait")) / "config"
+"""freegait_gait's installed config: the graph files and parameter layers."""
 _domains = itertools.count(100 + os.getpid() % 50 * 2)
 
 
@@ -106,6 +109,15 @@ def start(package: str, executable: str, *args: str, domain: int) -> subprocess.
         # child would inherit that: give it the default so rclpy installs its own handler.
         preexec_fn=lambda: signal.signal(signal.SIGINT, signal.SIG_DFL),
     )
+
+
+def start_graph(graph_file: Path, *params: Path, domain: int, extra=()) -> subprocess.Popen:
+    """A graph file's nodes as processes, through launch_graph, with the parameter files
+    ``params`` layered on top (``extra``: more launch_graph arguments)."""
+    args = ["--graph", str(graph_file), *extra]
+    for path in params:
+        args += ["--params", str(path)]
+    return start("freegait_gait", "launch_graph", *args, domain=domain)
 
 
 def processes_with(*parts: str, exclude: int | None = None) -> list[int]:

@@ -5,18 +5,15 @@ hardware) as processes over DDS."""
 from __future__ import annotations
 
 import signal
-from pathlib import Path
 
 import pytest
-from ament_index_python.packages import get_package_share_directory
-from conftest import Driver, start
+from conftest import CONFIG, Driver, start_graph
 from rclpy.node import Node
 
 from freegait_msgs.contract import RULES, RULES_QOS
 from freegait_msgs.msg import RuleSet
 from freegait_msgs.robot import is_stable
 
-CONFIG = Path(get_package_share_directory("freegait_gait")) / "config"
 SIM = (
     "  - {package: freegait_sim, executable: sim_node, parameters: config/sim.yaml, required: true}"
 )
@@ -34,10 +31,7 @@ def test_the_driver_runs_the_graph_in_place_of_the_sim(graph, tmp_path, graph_fi
     assert sum(a != b for a, b in zip(lines, changed, strict=True)) == 1  # one line changed
     path = tmp_path / graph_file
     path.write_text("\n".join(changed) + "\n")
-    launcher = start(
-        "freegait_gait", "launch_graph", "--graph", str(path),
-        "--params", str(CONFIG / "experiment.yaml"), domain=graph.domain,
-    )  # fmt: skip
+    launcher = start_graph(path, CONFIG / "experiment.yaml", domain=graph.domain)
     learned: list[int] = []  # the empty rule's updates (one per slice learned), each increment
     try:
         watch = graph.add(Driver)

@@ -11,11 +11,9 @@ import shutil
 import signal
 import subprocess
 import time
-from pathlib import Path
 
 import pytest
-from ament_index_python.packages import get_package_share_directory
-from conftest import TOP, Driver, processes_with, start
+from conftest import CONFIG, TOP, Driver, processes_with, start, start_graph
 from rclpy.parameter import Parameter
 
 from freegait_gait.record import summarize
@@ -91,9 +89,8 @@ def _nodes_of(launcher: subprocess.Popen, params: str) -> list[int]:
 @pytest.fixture
 def teleop_params(tmp_path):
     """The installed teleop layer, copied to a path unique to this test (to find its processes)."""
-    share = Path(get_package_share_directory("freegait_gait"))
     path = tmp_path / "teleop.yaml"
-    shutil.copy(share / "config" / "teleop.yaml", path)
+    shutil.copy(CONFIG / "teleop.yaml", path)
     return str(path)
 
 
@@ -146,22 +143,12 @@ def test_killed_launcher_leaves_no_orphans(domain_id, teleop_params):
             os.kill(pid, signal.SIGKILL)
 
 
-def start_learning_graph(params: Path, domain: int) -> subprocess.Popen:
-    """The learning graph (sim, gait acting with the learned rules, learner) as processes,
-    through launch_graph, with the parameter file ``params`` layered on top."""
-    share = Path(get_package_share_directory("freegait_gait")) / "config"
-    return start(
-        "freegait_gait", "launch_graph", "--graph", str(share / "graph_learning.yaml"),
-        "--params", str(params), domain=domain,
-    )  # fmt: skip
-
-
 def test_learning_graph_as_processes_keeps_stepping_with_frequent_snapshots(graph, tmp_path):
     # Across processes a snapshot (its own topic) can arrive after the increments that followed
     # it; the gait must not go back to it, or in lockstep it would wait for ever.
     layer = tmp_path / "snapshots.yaml"
     layer.write_text("freegait_learner:\n  ros__parameters:\n    snapshot_every: 1\n")
-    launcher = start_learning_graph(layer, graph.domain)
+    launcher = start_graph(CONFIG / "graph_learning.yaml", layer, domain=graph.domain)
     try:
         watch = graph.add(Driver)
         graph.spin_until(lambda: len(watch.rewards) >= 400, timeout=60)
@@ -178,8 +165,9 @@ def test_recorder_process_keeps_every_slice_of_the_learning_graph(domain_id, tmp
     # now and then; it must still keep every message of a slice (leg states are latched, depth 1;
     # rewards keep a history of 100, so a late recorder gets rewards of slices before its first
     # leg states).
-    share = Path(get_package_share_directory("freegait_gait")) / "config"
-    launcher = start_learning_graph(share / "experiment.yaml", domain_id)
+    launcher = start_graph(
+        CONFIG / "graph_learning.yaml", CONFIG / "experiment.yaml", domain=domain_id
+    )
     bag = tmp_path / "bag"
     try:
         record = start(
@@ -208,7 +196,7 @@ def test_learning_graph_as_processes_walks_in_realtime(graph, tmp_path):
     layer.write_text(
         "freegait_sim:\n  ros__parameters:\n    mode: realtime\n    slice_period: 0.05\n"
     )
-    launcher = start_learning_graph(layer, graph.domain)
+    launcher = start_graph(CONFIG / "graph_learning.yaml", layer, domain=graph.domain)
     try:
         watch = graph.add(Driver)
         graph.spin_until(lambda: len(watch.rewards) >= 100, timeout=30)

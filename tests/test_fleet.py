@@ -4,18 +4,14 @@ set, and a fleet graph walks (over DDS)."""
 from __future__ import annotations
 
 import signal
-from pathlib import Path
 
-from ament_index_python.packages import get_package_share_directory
-from conftest import WATCH_QOS, start
+from conftest import CONFIG, WATCH_QOS, start_graph
 from rclpy.node import Node
 from rclpy.parameter import Parameter
 
 from freegait_learner.node import LearnerNode
 from freegait_msgs.contract import HISTORY_QOS, LATCHED_QOS, LEG_STATES, REWARD, RULES, RULES_QOS
 from freegait_msgs.msg import LegStates, Reward, RuleSet
-
-CONFIG = Path(get_package_share_directory("freegait_gait")) / "config"
 
 
 def test_the_learner_keeps_each_robots_slices_apart(graph):
@@ -59,9 +55,9 @@ def test_the_learner_keeps_each_robots_slices_apart(graph):
 
 
 def test_a_fleet_of_two_walks_and_learns_into_one_rule_set(graph):
-    launcher = start(
-        "freegait_gait", "launch_graph", "--graph", str(CONFIG / "graph_fleet.yaml"),
-        "--robots", "2", "--params", str(CONFIG / "experiment.yaml"), domain=graph.domain,
+    launcher = start_graph(
+        CONFIG / "graph_fleet.yaml", CONFIG / "experiment.yaml", domain=graph.domain,
+        extra=("--robots", "2"),
     )  # fmt: skip
     rewards: dict[str, dict[int, Reward]] = {"robot1": {}, "robot2": {}}
     try:

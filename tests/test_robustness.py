@@ -13,7 +13,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 from ament_index_python.packages import get_package_share_directory
-from conftest import Driver, processes_with, start
+from conftest import CONFIG, Driver, processes_with, start, start_graph
 from geometry_msgs.msg import Twist, Vector3
 from rclpy.node import Node
 from rclpy.parameter import Parameter
@@ -37,7 +37,6 @@ from freegait_msgs.msg import LegStates, Reward, RuleSet, StepCommand
 from freegait_msgs.robot import is_stable
 from freegait_sim.node import SimNode
 
-CONFIG = Path(get_package_share_directory("freegait_gait")) / "config"
 FUZZ = "fuzz"
 """frame_id of every fuzzed message with a header, so that the test can tell the robot's own."""
 
@@ -154,17 +153,10 @@ class Watch(Driver):
             super().on_reward(msg)
 
 
-def learning_graph(params: Path, domain: int) -> subprocess.Popen:
-    return start(
-        "freegait_gait", "launch_graph", "--graph", str(CONFIG / "graph_learning.yaml"),
-        "--params", str(params), domain=domain,
-    )  # fmt: skip
-
-
 def test_fuzzing_every_input_of_the_learning_graph_crashes_nothing(graph, tmp_path):
     layer = tmp_path / "fuzz.yaml"
     layer.write_text((CONFIG / "experiment.yaml").read_text())
-    launcher = learning_graph(layer, graph.domain)
+    launcher = start_graph(CONFIG / "graph_learning.yaml", layer, domain=graph.domain)
     try:
         watch = graph.add(Watch)
         graph.spin_until(lambda: len(watch.rewards) >= 50, timeout=60)
@@ -209,7 +201,7 @@ def test_a_killed_learner_is_respawned_and_resumes_from_its_file(graph, tmp_path
         + f"freegait_learner:\n  ros__parameters:\n    rules_file: {rules_file}\n"
         f"    save_every: {save_every}\n"
     )
-    launcher = learning_graph(layer, graph.domain)
+    launcher = start_graph(CONFIG / "graph_learning.yaml", layer, domain=graph.domain)
     learned: list[int] = []  # slices learned so far, by the empty rule's updates, each increment
     try:
         watch = graph.add(Watch)
