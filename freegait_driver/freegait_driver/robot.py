@@ -17,7 +17,7 @@ import numpy as np
 from freegait_driver.hardware import Hardware, Reading
 from freegait_msgs.robot import LEGS, NEIGHBOURS, is_stable, unstable_pairs
 from freegait_msgs.workspace import rear_margins, support_twist
-from freegait_sim.hexapod import LegStates
+from freegait_sim.hexapod import LegStates, held_info
 
 
 class UnstableReadingError(RuntimeError):
@@ -110,18 +110,7 @@ class DriverRobot:
         self.hardware.lift([])
         self.hardware.advance()
         self._end_slice((0.0, 0.0, 0.0))
-        info = {
-            "advance": 0.0,
-            "unblocked_advance": 0.0,
-            "blocked": False,
-            "held": True,
-            "rejected": reason,
-            "stuck": [],
-            "cancelled": [],
-            "twist": (0.0, 0.0, 0.0),
-            "executed": [False] * 6,
-        }
-        return self.observe(), 0.0, False, False, info
+        return self.observe(), 0.0, False, False, held_info(reason)
 
     def set_velocity(self, vx: float, vy: float, wz: float = 0.0) -> None:
         """The walking command from the next slice on. Raises ValueError for a twist that is not

@@ -26,6 +26,21 @@ from freegait_msgs.workspace import (
 from freegait_sim.terrain import Terrain
 
 
+def held_info(reason: str) -> dict:
+    """The ``info`` of a slice that passed with nothing moved (refused, or no command in time)."""
+    return {
+        "advance": 0.0,
+        "unblocked_advance": 0.0,
+        "blocked": False,
+        "held": True,
+        "rejected": reason,
+        "stuck": [],
+        "cancelled": [],
+        "twist": (0.0, 0.0, 0.0),
+        "executed": [False] * 6,
+    }
+
+
 @dataclass(frozen=True)
 class HexapodParams:
     """Parameters of the simulated robot and its scenario (each field's ``doc`` gives its unit)."""
@@ -504,18 +519,7 @@ class Hexapod:
     def _hold(self, reason: str) -> tuple[LegStates, float, bool, bool, dict]:
         self._state.counters["held"] += 1
         self._state.motion = None
-        info = {
-            "advance": 0.0,
-            "unblocked_advance": 0.0,
-            "blocked": False,
-            "held": True,
-            "rejected": reason,
-            "stuck": [],
-            "cancelled": [],
-            "twist": (0.0, 0.0, 0.0),
-            "executed": [False] * 6,
-        }
-        return self._end_slice(), 0.0, False, False, info
+        return self._end_slice(), 0.0, False, False, held_info(reason)
 
     def _end_slice(self) -> LegStates:
         """Close the slice: count it, apply heading changes for the next one."""
