@@ -215,11 +215,16 @@ def test_graph_bench_measures_the_round_trip_and_the_graphs_against_it(tmp_path,
                   "--domain", str(domain_id), "--out", str(out), domain=domain_id)  # fmt: skip
     text, _ = bench.communicate(timeout=240)
     assert bench.returncode == 0, text
-    rates = json.loads(out.read_text())
-    pingpong, *graphs = rates.values()
+    results = json.loads(out.read_text())
+    pingpong, *graphs = (r["per_s"] for r in results.values())
     # a lockstep slice is the round trip and the work of the nodes: slower than the bare trip
-    assert all(0 < rate < pingpong for rate in graphs), rates
+    assert all(0 < rate < pingpong for rate in graphs), results
     assert f"| ping-pong | {pingpong:.0f} | 1.000 |" in text
+    # each process's CPU per slice, by process: the two sides of the trip, each node of a graph
+    cpu = [sorted(r["cpu_us_per_slice"]) for r in results.values()]
+    assert cpu == [["ping (graph_bench)", "pong"], ["gait_node", "sim_node"],
+                   ["gait_node", "learner_node", "sim_node"]], cpu  # fmt: skip
+    assert all(us > 0 for r in results.values() for us in r["cpu_us_per_slice"].values())
 
 
 def test_graph_bench_fleet_counts_each_robots_slices(tmp_path, domain_id):

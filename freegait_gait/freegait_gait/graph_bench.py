@@ -10,9 +10,10 @@ A lockstep slice is one round trip: the robot publishes its leg states, the gait
 step command. The baseline is exactly that round trip between two bare rclpy processes, with the
 contract's message types and QoS (``--pong`` is its second process). Then the hand-coded graph
 (sim + gait) and the learning graph (sim + gait acting with the learned rules + learner) run as
-processes, started by launch_graph as users start them, and an outside subscriber counts the
-slices on ``freegait/leg_states``. Each figure is slices (or round trips) per second over
-``--seconds`` after a warm-up.
+processes, started by launch_graph as users start them, and their slices are counted by the
+robot's own count on ``diagnostics`` (1 Hz), so that the count costs nothing per slice. Each
+figure is slices (or round trips) per second over ``--seconds`` after a warm-up, with each
+process's CPU time per slice over the same window: where a slice's time goes.
 
 ``--fleet`` starts graph_fleet.yaml with each robot count in turn (robot i on seed i, the paper's
 scenario) and records every robot's rewards until the robots together have executed
@@ -37,6 +38,7 @@ from pathlib import Path
 import numpy as np
 import rclpy
 from ament_index_python.packages import get_package_prefix, get_package_share_directory
+from diagnostic_msgs.msg import DiagnosticArray
 from rclpy.context import Context
 from rclpy.executors import SingleThreadedExecutor
 from rclpy.node import Node
@@ -45,11 +47,14 @@ from rclpy.qos import QoSProfile
 from freegait_gait.launcher import robot_names
 from freegait_msgs.contract import (
     COMMAND_QOS,
+    DIAGNOSTICS,
     HISTORY_QOS,
     LATCHED_QOS,
     LEG_STATES,
     REWARD,
+    ROBOT_STATUS,
     STEP_COMMAND,
+    STREAM_QOS,
     TAKE_ALL_QOS,
 )
 from freegait_msgs.msg import LegStates, Reward, StepCommand
@@ -85,16 +90,26 @@ class Pong(Node):
         self.pub.publish(StepCommand(slice=msg.slice))
 
 
-class Counter(Node):
-    """An outside subscriber that counts the slices of a running graph."""
+class RobotClock(Node):
+    """The robot's own slice count, from its status on ``diagnostics`` (1 Hz): (stamp [s], slice)
+    pairs. It costs the graph nothing per slice, where an outside subscriber to every leg state
+    would be one more process taking every slice, competing with the graph for the CPU (the
+    ping-pong has no such third process)."""
 
     def __init__(self, **kwargs) -> None:
-        super().__init__("bench_counter", **kwargs)
-        self.latest = -1
-        self.create_subscription(LegStates, LEG_STATES, self.on_states, TAKE_ALL_QOS)
+        super().__init__("bench_clock", **kwargs)
+        self.ticks: list[tuple[float, int]] = []
+        self.create_subscription(DiagnosticArray, DIAGNOSTICS, self.on_diagnostics, STREAM_QOS)
 
-    def on_states(self, msg: LegStates) -> None:
-        self.latest = max(self.latest, msg.slice)
+    def on_diagnostics(self, msg: DiagnosticArray) -> None:
+        for status in msg.status:
+            if status.name.endswith(ROBOT_STATUS):
+                stamp = msg.header.stamp.sec + msg.header.stamp.nanosec * 1e-9
+                slice_ = next(int(kv.value) for kv in status.values if kv.key == "slice")
+                self.ticks.append((stamp, slice_))
+
+    def newest(self) -> tuple[float, int] | None:
+        return self.ticks[-1] if self.ticks else None
 
 
 class FleetRewards(Node):
@@ -163,26 +178,41 @@ class Session:
         rclpy.try_shutdown(context=self.context)
 
 
-def rate(session: Session, count, seconds: float, warmup: float) -> float:
-    """Events per second of ``count()`` over ``seconds``, after ``warmup`` seconds of it."""
-    session.spin_for(60.0, until=lambda: count() > 0)
-    if count() <= 0:
+def _cpu_s(pid: int) -> float:
+    """CPU time (user + system) the process ``pid`` has used so far [s]."""
+    fields = Path(f"/proc/{pid}/stat").read_text().rsplit(")", 1)[1].split()
+    return (int(fields[11]) + int(fields[12])) / os.sysconf("SC_CLK_TCK")
+
+
+def measure(session: Session, progress, pids: dict[str, int], seconds: float, warmup: float):
+    """Slices (or round trips) per second and each process's CPU time per slice [us], over
+    ``seconds`` after ``warmup`` seconds. ``progress()`` is (time [s], count) of the newest count,
+    None before the first; the window starts and ends when it moves, and the CPU is read there."""
+    session.spin_for(60.0, until=lambda: progress() is not None)
+    if progress() is None:
         raise RuntimeError("nothing ran within 60 s")
     session.spin_for(warmup)
-    start, t0 = count(), time.monotonic()
-    session.spin_for(seconds)
-    return (count() - start) / (time.monotonic() - t0)
+    before = progress()
+    session.spin_for(5.0, until=lambda: progress() != before)
+    (t0, n0), cpu0 = progress(), {name: _cpu_s(pid) for name, pid in pids.items()}
+    session.spin_for(seconds + 5.0, until=lambda: progress()[0] - t0 >= seconds)
+    (t1, n1), cpu1 = progress(), {name: _cpu_s(pid) for name, pid in pids.items()}
+    if n1 <= n0:
+        raise RuntimeError(f"no slice in {t1 - t0:.1f} s")
+    cpu = {name: round((cpu1[name] - cpu0[name]) / (n1 - n0) * 1e6) for name in pids}
+    return {"per_s": (n1 - n0) / (t1 - t0), "cpu_us_per_slice": cpu}
 
 
-def pingpong(domain: int, seconds: float, warmup: float) -> float:
-    """Round trips per second of the bare two-process ping-pong."""
+def pingpong(domain: int, seconds: float, warmup: float) -> dict:
+    """Round trips per second of the bare two-process ping-pong, and each side's CPU."""
     pong = _run([sys.executable, "-m", "freegait_gait.graph_bench", "--pong"], domain)
     session = Session(domain)
     try:
         ping = session.add(Ping)
         session.spin_for(60.0, until=lambda: ping.pub.get_subscription_count() > 0)
         ping.pub.publish(LegStates(slice=0))
-        return rate(session, lambda: ping.trips, seconds, warmup)
+        pids = {"ping (graph_bench)": os.getpid(), "pong": pong.pid}
+        return measure(session, lambda: (time.monotonic(), ping.trips), pids, seconds, warmup)
     finally:
         session.close()
         _stop(pong)
@@ -196,13 +226,15 @@ def launch(graph: str, params: list[Path], domain: int, extra: tuple[str, ...] =
     return _run(cmd, domain)
 
 
-def graph_rate(graph: str, domain: int, seconds: float, warmup: float) -> float:
-    """Slices per second of a graph in lockstep on the paper's scenario, counted outside."""
+def graph_rate(graph: str, domain: int, seconds: float, warmup: float) -> dict:
+    """Slices per second of a graph in lockstep on the paper's scenario, by the robot's own
+    count, and each node's CPU."""
     launcher = launch(graph, [CONFIG / "experiment.yaml"], domain)
     session = Session(domain)
     try:
-        counter = session.add(Counter)
-        return rate(session, lambda: counter.latest, seconds, warmup)
+        clock = session.add(RobotClock)
+        session.spin_for(60.0, until=lambda: clock.ticks)
+        return measure(session, clock.newest, _node_pids(launcher), seconds, warmup)
     finally:
         session.close()
         _stop(launcher)
@@ -266,10 +298,13 @@ def fleet_table(summaries: dict[int, dict], level: float) -> list[str]:
     return lines
 
 
-def table(results: dict[str, float]) -> list[str]:
-    base = results["ping-pong"]
-    lines = ["| run | slices (round trips) per second | x ping-pong |", "| --- | --- | --- |"]
-    lines += [f"| {name} | {value:.0f} | {value / base:.3f} |" for name, value in results.items()]
+def table(results: dict[str, dict]) -> list[str]:
+    base = results["ping-pong"]["per_s"]
+    lines = ["| run | slices (round trips) per second | x ping-pong | CPU per slice [us] |",
+             "| --- | --- | --- | --- |"]  # fmt: skip
+    for name, r in results.items():
+        cpu = ", ".join(f"{process} {us}" for process, us in r["cpu_us_per_slice"].items())
+        lines.append(f"| {name} | {r['per_s']:.0f} | {r['per_s'] / base:.3f} | {cpu} |")
     return lines
 
 
@@ -297,39 +332,40 @@ def _node_pids(launcher: subprocess.Popen) -> dict[str, int]:
 
 def soak(domain: int, slices: int, every: int) -> dict:
     """The learning graph for ``slices`` slices: each node's resident memory after a warm-up of
-    ``every`` slices and at the end, the rate of each ``every`` slices, and the longest wait for a
-    slice (a stall would show there)."""
+    ``every`` slices and at the end, the rate of each ``every`` slices, and the longest time the
+    robot's slice count stood still (a stall would show there; at the 1 s of its diagnostics)."""
     launcher = launch("graph_learning.yaml", [CONFIG / "experiment.yaml"], domain)
     session = Session(domain)
     try:
-        counter = session.add(Counter)
-        session.spin_for(60.0, until=lambda: counter.latest >= every)
+        clock = session.add(RobotClock)
+        session.spin_for(60.0, until=lambda: clock.ticks and clock.ticks[-1][1] >= every)
         pids = _node_pids(launcher)
         warm = {name: _rss_kb(pid) for name, pid in pids.items()}
-        rates, longest = [], 0.0
-        mark, t_mark, last, t_last = (
-            counter.latest,
-            time.monotonic(),
-            counter.latest,
-            time.monotonic(),
-        )
-        while counter.latest < slices:
-            session.executor.spin_once(timeout_sec=0.05)
-            now = time.monotonic()
-            if counter.latest != last:
-                last, t_last = counter.latest, now
-            longest = max(longest, now - t_last)
-            if longest > 60.0:
-                raise RuntimeError(f"stalled at slice {counter.latest}")
-            if counter.latest - mark >= every:
-                rates.append((counter.latest, (counter.latest - mark) / (now - t_mark)))
-                mark, t_mark = counter.latest, now
+        first = len(clock.ticks) - 1
+        moved = time.monotonic()  # when the count last moved
+        while clock.ticks[-1][1] < slices:
+            count = clock.ticks[-1][1]
+            session.spin_for(1.0)
+            if clock.ticks[-1][1] > count:
+                moved = time.monotonic()
+            elif time.monotonic() - moved > 60.0:
+                raise RuntimeError(f"stalled at slice {count}")
         end = {name: _rss_kb(pid) for name, pid in pids.items()}
     finally:
         session.close()
         _stop(launcher)
+    ticks = clock.ticks[first:]
+    rates, (t_mark, mark) = [], ticks[0]
+    longest, (t_still, still) = 0.0, ticks[0]
+    for t, n in ticks[1:]:
+        if n - mark >= every:
+            rates.append((n, (n - mark) / (t - t_mark)))
+            t_mark, mark = t, n
+        if n > still:
+            t_still, still = t, n
+        longest = max(longest, t - t_still)
     return {"slices": slices, "rss_kb_warm": warm, "rss_kb_end": end, "rate": rates,
-            "longest_wait_s": longest}  # fmt: skip
+            "longest_still_s": longest}  # fmt: skip
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -389,7 +425,7 @@ def main(argv: list[str] | None = None) -> int:
             print(f"{name}: {warm / 1024:.1f} MB after warm-up, {end / 1024:.1f} MB at the end "
                   f"({growth[name]:+.1%})")  # fmt: skip
         print("slices/s by 10000 slices:", ", ".join(f"{r:.0f}" for _, r in report["rate"]))
-        print(f"longest wait for a slice: {report['longest_wait_s']:.2f} s")
+        print(f"longest time with no new slice: {report['longest_still_s']:.0f} s (1 s resolution)")
         args.out.with_name("soak.json").write_text(json.dumps(report, indent=2))
         return 0
     results = {

@@ -18,6 +18,9 @@ TF = "tf"
 TERRAIN = "freegait/terrain"
 MARKERS = "freegait/markers"
 DIAGNOSTICS = "diagnostics"
+ROBOT_STATUS = ": interlock"
+"""A robot node's status on ``diagnostics`` is named ``<node name>: interlock``; its values are
+its interlock counters and ``slice``, the slice it is at."""
 
 COMMAND_QOS = QoSProfile(depth=10, reliability=ReliabilityPolicy.RELIABLE)
 """Commands (step commands, cmd_vel): reliable, small depth."""

@@ -95,7 +95,7 @@ class Checker(Node):
 
     def on_diag(self, msg: DiagnosticArray) -> None:
         for status in msg.status:
-            if status.name.endswith(": interlock"):
+            if status.name.endswith(contract.ROBOT_STATUS):
                 self.counters = {kv.key: int(kv.value) for kv in status.values}
 
 

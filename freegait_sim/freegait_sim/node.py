@@ -24,6 +24,7 @@ from freegait_msgs.contract import (
     MARKERS,
     ODOM,
     REWARD,
+    ROBOT_STATUS,
     STEP_COMMAND,
     STREAM_QOS,
     TERRAIN,
@@ -81,7 +82,7 @@ class RobotNode(Node):
 
     def start(self, robot, config: RobotConfig) -> None:
         self.robot, self.config = robot, config
-        self.diagnostic_name = f"{self.get_name()}: interlock"
+        self.diagnostic_name = self.get_name() + ROBOT_STATUS
         self.refused = {"wrong_slice": 0, "bad_cmd_vel": 0, "missed_slices": 0}
         self.inputs = InputGuard(self)
         self.pending: StepCommand | None = None
@@ -206,8 +207,8 @@ class SimNode(RobotNode):
         )
 
 
-DIAGNOSTIC_NAME = "freegait_sim: interlock"
-"""The sim node's diagnostics status name (a robot node's: ``<node name>: interlock``)."""
+DIAGNOSTIC_NAME = "freegait_sim" + ROBOT_STATUS
+"""The sim node's diagnostics status name."""
 
 
 def main(args: list[str] | None = None) -> int:
