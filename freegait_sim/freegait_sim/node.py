@@ -107,7 +107,7 @@ class RobotNode(Node):
     def on_step_command(self, msg: StepCommand) -> None:
         if not self.inputs.accept(STEP_COMMAND, checks.step_command(msg)):
             return
-        current = self.robot.observe().slice
+        current = self.states_msg.slice
         if msg.slice != current:
             self.refuse("wrong_slice", f"step command for slice {msg.slice}, current {current}")
         elif self.config.mode == "lockstep":
@@ -131,23 +131,28 @@ class RobotNode(Node):
     # -- work -------------------------------------------------------------------------------
 
     def run_slice(self, command: StepCommand | None) -> None:
-        """Execute (or hold) the current slice and publish its outcome and the next state."""
-        executed = self.robot.observe()
+        """Execute (or hold) the current slice; publish the next state, then the slice's outcome
+        (the leg states first: in lockstep the gait's answer to them is the next slice's start, so
+        the reward is published while the gait works on it)."""
+        executed = self.states_msg.slice
         if command is None:
             state, _, _, _, info = self.robot.hold("no step command in time")
         else:
             state, _, _, _, info = self.robot.step(command.up)
             if info["rejected"]:
-                self.report(f"slice {executed.slice}: {info['rejected']}; robot holds")
+                self.report(f"slice {executed}: {info['rejected']}; robot holds")
         stamp = self.get_clock().now().to_msg()
-        self.pub_reward.publish(conversions.reward_to_msg(executed.slice, info, stamp))
         self.publish_slice(state, stamp, info["twist"])
+        self.pub_reward.publish(conversions.reward_to_msg(executed, info, stamp))
 
     def publish_slice(self, state, stamp, twist: tuple[float, float, float]) -> None:
-        """Publish odometry and tf (the pose after the last slice, whose motion was ``twist``),
-        markers and the leg states that open the next slice. Odometry, tf and markers are built
-        only when someone subscribes to them (they are most of a slice's cost)."""
+        """Publish the leg states that open the next slice (kept as ``states_msg``: the node's
+        current slice), then odometry and tf (the pose after the last slice, whose motion was
+        ``twist``) and markers. Odometry, tf and markers are built only when someone subscribes
+        to them (they are most of a slice's cost)."""
         c = self.config
+        self.states_msg = conversions.leg_states_to_msg(state, stamp, c.base_frame)
+        self.pub_states.publish(self.states_msg)
         if self.pub_odom.get_subscription_count() or self.pub_tf.get_subscription_count():
             odom, tf = conversions.odometry(
                 self.robot.position, self.robot.yaw, twist, c.slice_period, stamp,
@@ -157,8 +162,6 @@ class RobotNode(Node):
             self.pub_tf.publish(TFMessage(transforms=[tf]))
         if self.pub_markers.get_subscription_count():
             self.pub_markers.publish(conversions.markers(state, self.outlines, stamp, c.base_frame))
-        self.states_msg = conversions.leg_states_to_msg(state, stamp, c.base_frame)
-        self.pub_states.publish(self.states_msg)
 
     def refuse(self, counter: str, message: str) -> None:
         """Count a refused input of the node's own (the core counts rejected commands)."""
@@ -174,7 +177,7 @@ class RobotNode(Node):
         """1 Hz: in lockstep, the leg states again when no command came for their slice for a
         second (a state or a command lost on the way, e.g. pushed out by a flood from another
         publisher, would otherwise stop the robot for good); the diagnostics."""
-        current = self.robot.observe().slice
+        current = self.states_msg.slice
         if self.config.mode == "lockstep" and current == self.slice_a_second_ago:
             self.pub_states.publish(self.states_msg)
         self.slice_a_second_ago = current
@@ -185,7 +188,7 @@ class RobotNode(Node):
         counters = self.robot.counters | self.refused | self.inputs.counts
         refused = sum(counters[k] for k in ("rejected_unstable", "wrong_slice", "bad_cmd_vel"))
         refused += sum(self.inputs.counts.values())
-        counters["slice"] = self.robot.observe().slice
+        counters["slice"] = self.states_msg.slice
         problems = [f"{refused} inputs refused"] if refused else []
         self.pub_diag.publish(diagnostics(self, self.diagnostic_name, counters, problems))
 
