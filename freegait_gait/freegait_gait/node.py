@@ -30,7 +30,7 @@ from freegait_msgs.contract import (
     TAKE_ALL_QOS,
 )
 from freegait_msgs.msg import GaitState, LegStates, RuleSet, StepCommand
-from freegait_msgs.node_main import InputGuard, diagnostics, run_node
+from freegait_msgs.node_main import QUIET, InputGuard, diagnostics, run_node
 
 
 def gait_state_msg(msg: LegStates, decision: Decision, strategy: str) -> GaitState:
@@ -93,12 +93,18 @@ class GaitNode(Node):
         self.repeats = 0  # states delivered again and answered again
         self.waiting: LegStates | None = None  # a state the strategy is not ready to answer yet
         self.waiting_since: float | None = None  # when it started to wait [s, monotonic]
-        self.pub_command = self.create_publisher(StepCommand, STEP_COMMAND, HISTORY_QOS)
-        self.pub_state = self.create_publisher(GaitState, GAIT_STATE, STREAM_QOS)
+        self.pub_command = self.create_publisher(
+            StepCommand, STEP_COMMAND, HISTORY_QOS, event_callbacks=QUIET
+        )
+        self.pub_state = self.create_publisher(
+            GaitState, GAIT_STATE, STREAM_QOS, event_callbacks=QUIET
+        )
         self.create_subscription(LegStates, LEG_STATES, self.on_leg_states, TAKE_ALL_QOS)
         self.create_subscription(RuleSet, RULES, self.on_rules, RULES_QOS)
         self.create_subscription(RuleSet, RULES_SNAPSHOT, self.on_rules, TAKE_ALL_QOS)
-        self.pub_diag = self.create_publisher(DiagnosticArray, DIAGNOSTICS, STREAM_QOS)
+        self.pub_diag = self.create_publisher(
+            DiagnosticArray, DIAGNOSTICS, STREAM_QOS, event_callbacks=QUIET
+        )
         self.inputs = InputGuard(self)
         self.create_timer(1.0, self.watchdog)
         self.get_logger().info(f"up: strategy {self.strategy.name}")

@@ -49,7 +49,7 @@ from freegait_msgs.contract import (
     TAKE_ALL_QOS,
 )
 from freegait_msgs.msg import LegStates, Reward, RuleSet
-from freegait_msgs.node_main import InputGuard, declare_parameters, diagnostics, run_node
+from freegait_msgs.node_main import QUIET, InputGuard, declare_parameters, diagnostics, run_node
 from freegait_msgs.params import param
 from freegait_msgs.robot import up_mask
 
@@ -216,9 +216,13 @@ class LearnerNode(Node):
         self.params = declare_parameters(self, PartialRuleParams)
         self.learner = self._new_learner()
         self.rng = np.random.default_rng([self.config.seed, 2])
-        self.pub_rules = self.create_publisher(RuleSet, RULES, RULES_QOS)
-        self.pub_snapshot = self.create_publisher(RuleSet, RULES_SNAPSHOT, LATCHED_QOS)
-        self.pub_diag = self.create_publisher(DiagnosticArray, DIAGNOSTICS, STREAM_QOS)
+        self.pub_rules = self.create_publisher(RuleSet, RULES, RULES_QOS, event_callbacks=QUIET)
+        self.pub_snapshot = self.create_publisher(
+            RuleSet, RULES_SNAPSHOT, LATCHED_QOS, event_callbacks=QUIET
+        )
+        self.pub_diag = self.create_publisher(
+            DiagnosticArray, DIAGNOSTICS, STREAM_QOS, event_callbacks=QUIET
+        )
         self.inputs = InputGuard(self)
         self.learned = 0  # slices learned from since the node started
         self.count = 0  # increments published (the label of the rules with several robots)

@@ -11,9 +11,17 @@ from collections.abc import Callable, Iterator
 import rclpy
 from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue
 from rcl_interfaces.msg import ParameterDescriptor
+from rclpy.event_handler import PublisherEventCallbacks
 from rclpy.executors import ExternalShutdownException
 from rclpy.node import Node
 from rclpy.signals import SignalHandlerOptions, get_current_signal_handlers_options
+
+QUIET = PublisherEventCallbacks(use_default_callbacks=False)
+"""``event_callbacks`` of the graph nodes' publishers: no QoS event handlers. rclpy gives each
+publisher two by default (a warning when a subscriber with an incompatible QoS or type appears),
+and the executor polls every handler each time it wakes, once a slice or more: with the robot
+node's eight publishers that is a tenth of a lockstep slice. The subscriber that is incompatible
+reports it on its own side (rclpy and rclcpp warn there too)."""
 
 
 def declare_parameters(node: Node, cls):

@@ -32,7 +32,13 @@ from freegait_msgs.contract import (
     TF_QOS,
 )
 from freegait_msgs.msg import LegStates, Reward, StepCommand
-from freegait_msgs.node_main import InputGuard, declare_parameters, diagnostics, run_node
+from freegait_msgs.node_main import (
+    QUIET,
+    InputGuard,
+    declare_parameters,
+    diagnostics,
+    run_node,
+)
 from freegait_msgs.params import param
 from freegait_sim import conversions
 from freegait_sim.hexapod import Hexapod, HexapodParams
@@ -86,12 +92,18 @@ class RobotNode(Node):
         self.refused = {"wrong_slice": 0, "bad_cmd_vel": 0, "missed_slices": 0}
         self.inputs = InputGuard(self)
         self.pending: StepCommand | None = None
-        self.pub_states = self.create_publisher(LegStates, LEG_STATES, LATCHED_QOS)
-        self.pub_reward = self.create_publisher(Reward, REWARD, HISTORY_QOS)
-        self.pub_odom = self.create_publisher(Odometry, ODOM, STREAM_QOS)
-        self.pub_tf = self.create_publisher(TFMessage, TF, TF_QOS)
-        self.pub_markers = self.create_publisher(MarkerArray, MARKERS, STREAM_QOS)
-        self.pub_diag = self.create_publisher(DiagnosticArray, DIAGNOSTICS, STREAM_QOS)
+        self.pub_states = self.create_publisher(
+            LegStates, LEG_STATES, LATCHED_QOS, event_callbacks=QUIET
+        )
+        self.pub_reward = self.create_publisher(Reward, REWARD, HISTORY_QOS, event_callbacks=QUIET)
+        self.pub_odom = self.create_publisher(Odometry, ODOM, STREAM_QOS, event_callbacks=QUIET)
+        self.pub_tf = self.create_publisher(TFMessage, TF, TF_QOS, event_callbacks=QUIET)
+        self.pub_markers = self.create_publisher(
+            MarkerArray, MARKERS, STREAM_QOS, event_callbacks=QUIET
+        )
+        self.pub_diag = self.create_publisher(
+            DiagnosticArray, DIAGNOSTICS, STREAM_QOS, event_callbacks=QUIET
+        )
         self.create_subscription(StepCommand, STEP_COMMAND, self.on_step_command, COMMAND_QOS)
         twist = TwistStamped if config.cmd_vel_stamped else Twist
         self.create_subscription(twist, CMD_VEL, self.on_cmd_vel, COMMAND_QOS)
@@ -201,7 +213,7 @@ class SimNode(RobotNode):
         config = declare_parameters(self, SimNodeConfig)
         hexapod = Hexapod(declare_parameters(self, HexapodParams))
         hexapod.reset(seed=config.seed)
-        terrain = self.create_publisher(OccupancyGrid, TERRAIN, LATCHED_QOS)
+        terrain = self.create_publisher(OccupancyGrid, TERRAIN, LATCHED_QOS, event_callbacks=QUIET)
         stamp = self.get_clock().now().to_msg()
         terrain.publish(conversions.terrain_to_msg(hexapod.terrain, stamp, config.odom_frame))
         self.start(hexapod, config)
