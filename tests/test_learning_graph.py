@@ -20,6 +20,7 @@ from freegait_learner import rulefile
 from freegait_learner.conversions import RuleMirror
 from freegait_learner.experiment import SCENARIOS, learn, run
 from freegait_learner.learned import Learned
+from freegait_learner.node import DIAGNOSTIC_NAME as LEARNER_DIAGNOSTICS
 from freegait_learner.node import LearnerNode
 from freegait_learner.partial_rules import RuleSet as CoreRules
 from freegait_msgs.contract import (
@@ -195,6 +196,34 @@ def test_the_learner_passes_held_slices_with_empty_increments(graph):
     assert [m.slice for m in increments] == [1, 2, 3, 4, 5]
     assert all(not m.ids and not m.removed_ids for m in increments)
     assert int(learner.learner.rules.updates[0]) == 0  # nothing learned
+
+
+def test_slices_whose_leg_states_never_came_are_skipped_and_counted(graph):
+    # A learner that falls behind a robot that does not wait for it (a fleet) loses leg states
+    # (latched, depth 1): the slices they open or close cannot be learned. It goes on with the
+    # next one it can learn, and its diagnostics say how many it lost.
+    learner = graph.add(LearnerNode)
+    robot = graph.add(Node, node_name="robot")
+    watch = graph.add(Driver)
+    states = robot.create_publisher(LegStates, LEG_STATES, LATCHED_QOS)
+    rewards = robot.create_publisher(Reward, REWARD, HISTORY_QOS)
+    graph.spin_until(lambda: states.get_subscription_count() and rewards.get_subscription_count())
+    for k in (0, 1, 3, 4):  # the leg states of slice 2 never come
+        states.publish(LegStates(slice=k, rear_margin=[0.01] * 6))
+        graph.spin_until(lambda k=k: learner.streams[0].latest == k)
+    for k in range(4):
+        rewards.publish(Reward(slice=k, executed=[True, False, False, True, True, False]))
+    graph.spin_until(lambda: learner.next == 4)
+    assert learner.learned == 2  # slices 0 and 3; 1 and 2 lost
+
+    def reported() -> bool:
+        status = watch.diagnostics.get(LEARNER_DIAGNOSTICS)
+        values = {} if status is None else {kv.key: kv.value for kv in status.values}
+        return values.get("robot: slices lost") == "2"
+
+    graph.spin_until(reported, timeout=5)
+    status = watch.diagnostics[LEARNER_DIAGNOSTICS]
+    assert status.level == DiagnosticStatus.WARN and "2 slices lost" in status.message
 
 
 def test_a_restarted_gait_node_picks_up_the_learned_rules_and_goes_on(graph):

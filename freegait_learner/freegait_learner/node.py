@@ -99,6 +99,7 @@ class Stream:
         self.robot: set[bytes] = set()  # publishers of the leg states when the run started
         self.restart: LegStates | None = None  # slice 0 while the run's robot still publishes
         self.next_last_second: int | None = None  # self.next a second ago
+        self.lost = 0  # slices skipped: their leg states or the next ones never came
         node.create_subscription(LegStates, self.states_topic, self.on_states, TAKE_ALL_QOS)
         node.create_subscription(Reward, self.reward_topic, self.on_reward, HISTORY_QOS)
 
@@ -289,6 +290,7 @@ class LearnerNode(Node):
         for k, kind in stream.ready():
             changed, removed = [], []
             if kind == "lost":
+                stream.lost += 1
                 self.get_logger().warn(
                     f"{stream.name}: leg states of slice {k} or {k + 1} lost: slice {k} skipped",
                     throttle_duration_sec=1.0,
@@ -338,8 +340,9 @@ class LearnerNode(Node):
         self.publish_diagnostics()
 
     def publish_diagnostics(self) -> None:
-        """Rules held, slices learned, how far behind each robot's newest slice the learner is,
-        when it last saved, the inputs it dropped."""
+        """Rules held, slices learned, how far behind each robot's newest slice the learner is
+        and how many of its slices it lost (WARN: it did not learn what the robot did), when it
+        last saved, the inputs it dropped."""
         values = {
             "rules": len(self.learner.rules),
             "slices learned": self.learned,
@@ -349,9 +352,13 @@ class LearnerNode(Node):
         for stream in self.streams:
             values[f"{stream.name}: next slice"] = stream.next
             values[f"{stream.name}: lag [slices]"] = max(stream.latest - (stream.next or 0), 0)
+            values[f"{stream.name}: slices lost"] = stream.lost
         values |= self.inputs.counts
         dropped = sum(self.inputs.counts.values())
         problems = [f"{dropped} inputs dropped"] if dropped else []
+        lost = sum(stream.lost for stream in self.streams)
+        if lost:
+            problems.append(f"{lost} slices lost (their leg states never came), not learned")
         self.pub_diag.publish(diagnostics(self, DIAGNOSTIC_NAME, values, problems))
 
     def publish_snapshot(self, stream: Stream, label: int | None = None) -> None:
