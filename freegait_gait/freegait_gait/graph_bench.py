@@ -338,7 +338,9 @@ def soak(domain: int, slices: int, every: int) -> dict:
     session = Session(domain)
     try:
         clock = session.add(RobotClock)
-        session.spin_for(60.0, until=lambda: clock.ticks and clock.ticks[-1][1] >= every)
+        session.spin_for(600.0, until=lambda: clock.ticks and clock.ticks[-1][1] >= every)
+        if not clock.ticks or clock.ticks[-1][1] < every:
+            raise RuntimeError(f"fewer than {every} slices in 600 s")
         pids = _node_pids(launcher)
         warm = {name: _rss_kb(pid) for name, pid in pids.items()}
         first = len(clock.ticks) - 1
