@@ -19,9 +19,9 @@ from rclpy.signals import SignalHandlerOptions, get_current_signal_handlers_opti
 QUIET = PublisherEventCallbacks(use_default_callbacks=False)
 """``event_callbacks`` of the graph nodes' publishers: no QoS event handlers. rclpy gives each
 publisher two by default (a warning when a subscriber with an incompatible QoS or type appears),
-and the executor polls every handler each time it wakes, once a slice or more: with the robot
-node's eight publishers that is a tenth of a lockstep slice. The subscriber that is incompatible
-reports it on its own side (rclpy and rclcpp warn there too)."""
+and the executor polls every handler each time it wakes, once a slice or more: the sim node's
+seven publishers had fourteen. The subscriber that is incompatible reports it on its own side
+(rclpy and rclcpp warn there too)."""
 
 
 def declare_parameters(node: Node, cls):

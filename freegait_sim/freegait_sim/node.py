@@ -161,7 +161,7 @@ class RobotNode(Node):
         """Publish the leg states that open the next slice (kept as ``states_msg``: the node's
         current slice), then odometry and tf (the pose after the last slice, whose motion was
         ``twist``) and markers. Odometry, tf and markers are built only when someone subscribes
-        to them (they are most of a slice's cost)."""
+        to them (a lockstep run needs none of them, and building them takes time every slice)."""
         c = self.config
         self.states_msg = conversions.leg_states_to_msg(state, stamp, c.base_frame)
         self.pub_states.publish(self.states_msg)
