@@ -108,9 +108,6 @@ class RobotClock(Node):
                 slice_ = next(int(kv.value) for kv in status.values if kv.key == "slice")
                 self.ticks.append((stamp, slice_))
 
-    def newest(self) -> tuple[float, int] | None:
-        return self.ticks[-1] if self.ticks else None
-
 
 class FleetRewards(Node):
     """An outside subscriber to every robot's rewards: (time, robot, advance [m]) of each slice,
@@ -186,11 +183,8 @@ def _cpu_s(pid: int) -> float:
 
 def measure(session: Session, progress, pids: dict[str, int], seconds: float, warmup: float):
     """Slices (or round trips) per second and each process's CPU time per slice [us], over
-    ``seconds`` after ``warmup`` seconds. ``progress()`` is (time [s], count) of the newest count,
-    None before the first; the window starts and ends when it moves, and the CPU is read there."""
-    session.spin_for(60.0, until=lambda: progress() is not None)
-    if progress() is None:
-        raise RuntimeError("nothing ran within 60 s")
+    ``seconds`` after ``warmup`` seconds. ``progress()`` is (time [s], count) of the newest count;
+    the window starts and ends when it moves, and the CPU is read there."""
     session.spin_for(warmup)
     before = progress()
     session.spin_for(5.0, until=lambda: progress() != before)
@@ -234,7 +228,10 @@ def graph_rate(graph: str, domain: int, seconds: float, warmup: float) -> dict:
     try:
         clock = session.add(RobotClock)
         session.spin_for(60.0, until=lambda: clock.ticks)
-        return measure(session, clock.newest, _node_pids(launcher), seconds, warmup)
+        if not clock.ticks:
+            raise RuntimeError(f"{graph}: no slice count within 60 s")
+        pids = _node_pids(launcher)
+        return measure(session, lambda: clock.ticks[-1], pids, seconds, warmup)
     finally:
         session.close()
         _stop(launcher)
