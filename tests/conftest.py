@@ -36,7 +36,7 @@ from freegait_msgs.contract import (
     STREAM_QOS,
     TERRAIN,
 )
-from freegait_msgs.msg import GaitState, LegStates, Reward, StepCommand
+from freegait_msgs.msg import GaitState, LegStates, Reward, RuleSet, StepCommand
 from freegait_sim.node import DIAGNOSTIC_NAME as SIM_DIAGNOSTICS
 
 TOP = Path(__file__).resolve().parent.parent
@@ -109,6 +109,12 @@ def start(package: str, executable: str, *args: str, domain: int) -> subprocess.
         # child would inherit that: give it the default so rclpy installs its own handler.
         preexec_fn=lambda: signal.signal(signal.SIGINT, signal.SIG_DFL),
     )
+
+
+def empty_rule_updates(msg: RuleSet) -> list[int]:
+    """The updates of the empty rule (id 0) in a rule message that carries it: one per slice
+    learned."""
+    return [u for i, u in zip(msg.ids, msg.updates, strict=True) if i == 0]
 
 
 def start_graph(graph_file: Path, *params: Path, domain: int, extra=()) -> subprocess.Popen:

@@ -7,7 +7,7 @@ from __future__ import annotations
 import signal
 
 import pytest
-from conftest import CONFIG, Driver, start_graph
+from conftest import CONFIG, Driver, empty_rule_updates, start_graph
 from rclpy.node import Node
 
 from freegait_msgs.contract import RULES, RULES_QOS
@@ -39,7 +39,7 @@ def test_the_driver_runs_the_graph_in_place_of_the_sim(graph, tmp_path, graph_fi
         listener.create_subscription(
             RuleSet,
             RULES,
-            lambda m: learned.extend(u for i, u in zip(m.ids, m.updates, strict=True) if i == 0),
+            lambda m: learned.extend(empty_rule_updates(m)),
             RULES_QOS,
         )
         # (this listener may discover the learner late: it gets the last 100 increments then)

@@ -13,7 +13,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 from ament_index_python.packages import get_package_share_directory
-from conftest import CONFIG, Driver, processes_with, start, start_graph
+from conftest import CONFIG, Driver, empty_rule_updates, processes_with, start, start_graph
 from geometry_msgs.msg import Twist, Vector3
 from rclpy.node import Node
 from rclpy.parameter import Parameter
@@ -208,7 +208,7 @@ def test_a_killed_learner_is_respawned_and_resumes_from_its_file(graph, tmp_path
         listener = graph.add(Node, node_name="rules_listener")
 
         def on_rules(msg: RuleSet) -> None:
-            learned.extend(u for i, u in zip(msg.ids, msg.updates, strict=True) if i == 0)
+            learned.extend(empty_rule_updates(msg))
 
         listener.create_subscription(RuleSet, RULES, on_rules, RULES_QOS)
         graph.spin_until(
