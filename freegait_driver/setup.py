@@ -21,7 +21,7 @@ setup(
     license="Apache-2.0",
     entry_points={
         "console_scripts": [
-            "driver_node = freegait_driver.node:main",
+            "driver_node = freegait_driver.start:driver_node",
         ],
         # hardware implementations, by name (the driver node's `hardware` parameter)
         "freegait_driver.hardware": ["sim = freegait_driver.sim_hardware:SimHardware"],

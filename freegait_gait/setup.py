@@ -22,13 +22,13 @@ setup(
     license="Apache-2.0",
     entry_points={
         "console_scripts": [
-            "gait_node = freegait_gait.node:main",
+            "gait_node = freegait_gait.start:gait_node",
             "launch_graph = freegait_gait.launcher:main",
-            "heading = freegait_gait.teleop:main",
-            "status = freegait_gait.status:main",
-            "record = freegait_gait.record:main",
+            "heading = freegait_gait.start:heading",
+            "status = freegait_gait.start:status",
+            "record = freegait_gait.start:record",
             "bag_summary = freegait_gait.record:summary_main",
-            "graph_bench = freegait_gait.graph_bench:main",
+            "graph_bench = freegait_gait.start:graph_bench",
         ],
     },
 )

@@ -21,8 +21,8 @@ setup(
     license="Apache-2.0",
     entry_points={
         "console_scripts": [
-            "sim_node = freegait_sim.node:main",
-            "tripod_probe = freegait_sim.probe:main",
+            "sim_node = freegait_sim.start:sim_node",
+            "tripod_probe = freegait_sim.start:tripod_probe",
             "conformance = freegait_sim.conformance:main",
         ],
     },

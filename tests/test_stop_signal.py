@@ -3,8 +3,12 @@
 from __future__ import annotations
 
 import signal
+import sys
+import time
+from pathlib import Path
 
 import pytest
+from conftest import start
 from rclpy.node import Node
 
 from freegait_msgs.contract import REWARD, STREAM_QOS
@@ -106,3 +110,60 @@ def test_a_signal_handled_while_the_stop_is_being_handled_does_not_raise(monkeyp
     finally:
         signal.signal(signal.SIGTERM, before[0])
         signal.signal(signal.SIGINT, before[1])
+
+
+def test_a_signal_that_lands_in_a_finalizer_is_recorded_not_raised(monkeypatch):
+    # rclpy's futures have a __del__; a KeyboardInterrupt raised there is printed as "Exception
+    # ignored in ..." with a traceback, and lost. rclpy's own handler stops the spin instead.
+    lost = []
+    monkeypatch.setattr(sys, "unraisablehook", lost.append)
+
+    class Finalized:
+        def __del__(self):
+            signal.raise_signal(signal.SIGINT)
+
+    before = signal.getsignal(signal.SIGTERM), signal.getsignal(signal.SIGINT)
+    try:
+        with stop_on_signal() as received:
+            Finalized()  # dropped at once: its __del__ runs here
+            assert received == [signal.SIGINT]
+        assert lost == []
+    finally:
+        signal.signal(signal.SIGTERM, before[0])
+        signal.signal(signal.SIGINT, before[1])
+
+
+def _importing_rclpy(pid: int) -> bool:
+    """rclpy's extension is loaded into the process: it is importing rclpy, so its own code has
+    started (rclpy is imported only by the executable's module), and the node is not up yet."""
+    try:
+        return "_rclpy_pybind11" in Path(f"/proc/{pid}/maps").read_text()
+    except OSError:
+        return False
+
+
+@pytest.mark.parametrize("sig", [signal.SIGINT, signal.SIGTERM])
+@pytest.mark.parametrize(
+    ("package", "executable"),
+    [
+        ("freegait_sim", "sim_node"),
+        ("freegait_gait", "gait_node"),
+        ("freegait_learner", "learner_node"),
+        ("freegait_driver", "driver_node"),
+    ],
+)
+def test_a_node_stopped_while_it_starts_exits_quietly(domain_id, package, executable, sig):
+    # Ctrl-C pressed while a node starts (it reached a node still importing rclpy on a loaded
+    # machine): exit code 0 and no traceback, as for a node stopped while it runs.
+    proc = start(package, executable, domain=domain_id)
+    try:
+        deadline = time.monotonic() + 60
+        while not _importing_rclpy(proc.pid):
+            assert proc.poll() is None and time.monotonic() < deadline
+            time.sleep(0.001)
+        proc.send_signal(sig)
+        out, _ = proc.communicate(timeout=30)
+    finally:
+        proc.kill()
+    assert proc.returncode == 0, out
+    assert "Traceback" not in out and "up:" not in out, out

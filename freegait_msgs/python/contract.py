@@ -51,3 +51,13 @@ every 100 slices, a gait node that (re)joins gets the latest snapshot and every 
 and rebuilds the rules the learner holds now."""
 TF_QOS = QoSProfile(depth=100, reliability=ReliabilityPolicy.RELIABLE)
 """tf, as tf2's broadcasters use it."""
+
+MAY_MISS = frozenset({LEG_STATES, GAIT_STATE, ODOM, TF, MARKERS, DIAGNOSTICS})
+"""The topics a reader may miss messages of, so that a check of them is one of consistency (each
+message that came is right), never of completeness. The volatile ones (odom, tf, markers, gait
+state, diagnostics) give a reader nothing published before the publisher matched it, and a
+publisher may skip building them while nobody is matched; leg states keep only the latest, which
+replaces one not yet delivered to a slow reader (in lockstep the next state waits for a command,
+so a commander gets every one). Every other topic of the robot's and the gait's (rewards, step
+commands, rule increments) keeps a history of 100 for transient-local readers: a reader that
+matched late or fell behind by fewer than 100 slices still gets every message."""

@@ -5,7 +5,6 @@ from __future__ import annotations
 
 import contextlib
 import dataclasses
-import signal
 from collections.abc import Callable, Iterator
 
 import rclpy
@@ -15,6 +14,8 @@ from rclpy.event_handler import PublisherEventCallbacks
 from rclpy.executors import ExternalShutdownException
 from rclpy.node import Node
 from rclpy.signals import SignalHandlerOptions, get_current_signal_handlers_options
+
+from freegait_msgs.startup import StopSignals
 
 QUIET = PublisherEventCallbacks(use_default_callbacks=False)
 """``event_callbacks`` of the graph nodes' publishers: no QoS event handlers. rclpy gives each
@@ -80,7 +81,8 @@ def stop_on_signal() -> Iterator[list[int]]:
 
     Enter it before ``rclpy.init`` so that rclpy's signal handlers chain to this one. SIGTERM (what
     launchers and process managers send) then stops a process like Ctrl-C: KeyboardInterrupt in
-    the main thread, between callbacks. Only the first stop signal raises: a terminal's Ctrl-C
+    the main thread, between callbacks (``freegait_msgs.startup.StopSignals``: not inside a
+    finalizer). Only the first stop signal raises: a terminal's Ctrl-C
     reaches the whole process group and ``ros2 launch`` forwards another one, and a second
     KeyboardInterrupt would land in the middle of the teardown. Once a signal came, or rclpy's own
     handler shut the context down, an error raised by what it interrupted is the stop, not a
@@ -88,28 +90,17 @@ def stop_on_signal() -> Iterator[list[int]]:
     argument"), a publish from a callback that was running ("publisher's context is invalid").
     When it ends after a stop signal, more of them are ignored: the process is stopping.
     """
-    received: list[int] = []
-    ending = False  # the body has ended: from here on no signal raises
-
-    def handle(signum, frame):
-        received.append(signum)
-        if len(received) == 1 and not ending:
-            raise KeyboardInterrupt
-
-    stops = (signal.SIGINT, signal.SIGTERM)
-    previous = {sig: signal.signal(sig, handle) for sig in stops}
+    stops = StopSignals()
     try:
-        yield received
+        yield stops.received
     except BaseException as exc:
-        ending = True  # first: a signal handled from here on must not raise in this clause
+        stops.armed = False  # first: a signal handled from here on must not raise in this clause
         if isinstance(exc, KeyboardInterrupt | ExternalShutdownException):
             pass
-        elif not (isinstance(exc, Exception) and (received or _shut_down_by_signal())):
+        elif not (isinstance(exc, Exception) and (stops.received or _shut_down_by_signal())):
             raise
     finally:
-        ending = True
-        for sig in stops:
-            signal.signal(sig, signal.SIG_IGN if received else previous[sig])
+        stops.restore()
 
 
 def _shut_down_by_signal() -> bool:
