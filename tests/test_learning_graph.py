@@ -166,8 +166,8 @@ def test_the_learning_graph_goes_on_with_its_rules_when_the_sim_restarts(graph):
     watch.create_subscription(Reward, REWARD, lambda m: rewards.append(m.slice), STREAM_QOS)
     graph.spin_until(lambda: len(rewards) >= 40, 30)
     graph.remove(sim)  # the robot driver stops; a new one starts a new run at slice 0
-    settled = time.monotonic() + 0.5  # the learner takes what the first run had sent
-    graph.spin_until(lambda: time.monotonic() > settled)
+    # the learner takes what the first run had sent: it learned up to the last reward
+    graph.spin_until(lambda: learner.next == max(rewards) + 1)
     updates = int(learner.learner.rules.updates[0])  # the empty rule: one update per slice
     before = len(rewards)
     add_sim(graph, SEED + 1)

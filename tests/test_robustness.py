@@ -239,13 +239,11 @@ def test_a_killed_learner_is_respawned_and_resumes_from_its_file(graph, tmp_path
 
 
 @pytest.mark.parametrize("round_", range(4))
-def test_two_stop_signals_a_few_milliseconds_apart_end_every_node_quietly(domain_id, round_):
+def test_two_stop_signals_a_few_milliseconds_apart_end_every_node_quietly(graph, round_):
     """What a terminal's Ctrl-C does under ros2 launch: the process group gets SIGINT, and launch
     forwards another one to each node. Each node must end with 0 and no traceback, wherever the
     signals land."""
-    params = {
-        "sim_node": CONFIG.parent.parent / "freegait_sim" / "config" / "sim.yaml",
-    }
+    domain_id = graph.domain
     sim_share = Path(get_package_share_directory("freegait_sim")) / "config"
     learner_share = Path(get_package_share_directory("freegait_learner")) / "config"
     procs = [
@@ -256,9 +254,11 @@ def test_two_stop_signals_a_few_milliseconds_apart_end_every_node_quietly(domain
         start("freegait_learner", "learner_node", "--ros-args", "--params-file",
               str(learner_share / "learner.yaml"), domain=domain_id),
     ]  # fmt: skip
-    del params
     try:
-        time.sleep(1.5 + 0.5 * round_)  # let the lockstep graph run: slices are flowing
+        # the lockstep learning graph runs (every node is up: the learned gait waits for the
+        # learner's rules of each slice), for a number of slices that differs by round
+        watch = graph.add(Driver)
+        graph.spin_until(lambda: len(watch.rewards) >= 20 + 40 * round_, timeout=120)
         order = np.random.default_rng(round_).permutation(len(procs))
         for k in order:
             procs[k].send_signal(signal.SIGINT)
@@ -276,7 +276,7 @@ def test_two_stop_signals_a_few_milliseconds_apart_end_every_node_quietly(domain
 
 def test_a_foreign_unstable_command_is_refused_and_never_learned(graph):
     graph.add(SimNode, parameter_overrides=[Parameter("initial_posture", value="random")])
-    graph.add(GaitNode, parameter_overrides=[Parameter("strategy", value="learned")])
+    gait = graph.add(GaitNode, parameter_overrides=[Parameter("strategy", value="learned")])
     learner = graph.add(LearnerNode)
     watch = graph.add(Watch)
     increments: dict[int, RuleSet] = {}
@@ -287,8 +287,14 @@ def test_a_foreign_unstable_command_is_refused_and_never_learned(graph):
     # Hold the learner back: the learned gait then waits for its rules, and a foreign command
     # for the live slice is the first one the sim gets.
     graph.executor.remove_node(learner)
-    settled = time.monotonic() + 0.5  # what the learner published before is answered by then
-    graph.spin_until(lambda: time.monotonic() > settled)
+    # what it published before is answered: its last increment is for slice learner.next, so
+    # the gait waits for the rules of the slice after it, which the robot is at
+    last = learner.next
+    graph.spin_until(
+        lambda: (
+            gait.waiting is not None and gait.waiting.slice == last + 1 and last + 1 in watch.states
+        )
+    )
     live = max(watch.states)
     assert live == max(watch.rewards) + 1  # the gait waits for the rules of the live slice
     watch.cmd.publish(StepCommand(slice=live, up=[True, True] + [False] * 4, strategy="foreign"))

@@ -9,13 +9,16 @@ topic it publishes and subscribes to; latched leg states (a late joiner gets the
 in lockstep one reward per executed slice and the next state after it, a command for another
 slice ignored and counted, an unstable command refused and held (counted, nothing lifted), a NaN
 ``cmd_vel`` refused (counted, the heading kept), odometry and tf in the contract's frames with
-the reward's stamp; in realtime mode, slices missed without commands, counted and held. A restart
+the reward's stamp (checked for consistency, not completeness: ``contract.MAY_MISS``); in
+realtime mode, slices missed without commands, counted and held. A restart
 seen as a new run (its first leg states are for slice 0) is checked by whoever can restart the
 robot: ``restart_starts_at_zero`` (the pytest entry point does). The exit code is 1 when a check
 fails.
 
 Commands are driven as the contract's gait would send them; run it against a robot with no other
-node commanding it.
+node commanding it. Every check waits for what it needs with a deadline (``--timeout``, spent only
+when the answer never comes), never for a fixed time: the robot discovered and matched, and its
+odometry reaching the suite before the slices whose odometry is checked.
 """
 
 from __future__ import annotations
@@ -158,13 +161,13 @@ class Suite:
     def qos(self) -> None:
         n = self.node
         for topic, want in TOPICS_PUBLISHED.items():
-            self.spin_until(lambda t=topic: self._endpoint(n.get_publishers_info_by_topic, t), 5.0)
+            self.spin_until(lambda t=topic: self._endpoint(n.get_publishers_info_by_topic, t))
             self._check_qos(
                 topic, want, self._endpoint(n.get_publishers_info_by_topic, topic), "published"
             )
         for topic, want in TOPICS_SUBSCRIBED.items():
             self.spin_until(
-                lambda t=topic: self._endpoint(n.get_subscriptions_info_by_topic, t), 5.0
+                lambda t=topic: self._endpoint(n.get_subscriptions_info_by_topic, t),
             )
             self._check_qos(
                 topic, want, self._endpoint(n.get_subscriptions_info_by_topic, topic), "subscribed"
@@ -195,6 +198,11 @@ class Suite:
                 "no leg states, command subscriber or diagnostics",
             )
             return
+        if not self._streams_reach_us():
+            self.record(
+                "odometry and tf reach a subscriber", False, "none came for any slice driven"
+            )
+            return
         start = max(n.states)
         slices = list(range(start, start + 10))
         for k in slices:
@@ -213,7 +221,7 @@ class Suite:
         before = dict(n.counters)
         n.cmd.publish(StepCommand(slice=current + 5, up=_tripod(current), strategy="conformance"))
         counted = self.spin_until(
-            lambda: n.counters.get("wrong_slice", 0) > before.get("wrong_slice", 0), 5.0
+            lambda: n.counters.get("wrong_slice", 0) > before.get("wrong_slice", 0),
         )
         self.record(
             "a command for another slice is ignored and counted",
@@ -231,7 +239,7 @@ class Suite:
         refused = got and reward.held and reward.advance == 0.0 and not any(reward.executed)
         refused &= list(n.states[current + 1].lifted) == lifted
         self.spin_until(
-            lambda: n.counters.get("rejected_unstable", 0) > before.get("rejected_unstable", 0), 5.0
+            lambda: n.counters.get("rejected_unstable", 0) > before.get("rejected_unstable", 0),
         )
         counted = n.counters.get("rejected_unstable", 0) > before.get("rejected_unstable", 0)
         self.record(
@@ -242,7 +250,7 @@ class Suite:
         heading = n.states[current].heading
         n.vel.publish(Twist(linear=Vector3(x=math.nan, y=0.0)))
         counted = self.spin_until(
-            lambda: n.counters.get("bad_cmd_vel", 0) > before.get("bad_cmd_vel", 0), 5.0
+            lambda: n.counters.get("bad_cmd_vel", 0) > before.get("bad_cmd_vel", 0),
         )
         n.cmd.publish(StepCommand(slice=current, up=_tripod(current), strategy="conformance"))
         self.spin_until(lambda: current + 1 in n.states)
@@ -262,7 +270,7 @@ class Suite:
         held = all(
             n.rewards[k].held for k in range(first + 1, max(n.rewards) + 1) if k in n.rewards
         )
-        self.spin_until(lambda: n.counters.get("missed_slices", 0) >= before + 3, 5.0)
+        self.spin_until(lambda: n.counters.get("missed_slices", 0) >= before + 3)
         self.record(
             "realtime: slices without a command are missed, counted and held",
             held and n.counters.get("missed_slices", 0) >= before + 3,
@@ -298,32 +306,52 @@ class Suite:
         detail = f"{got.reliability.name.lower()}, {got.durability.name.lower()}"
         self.record(f"{side} {topic} with the contract's QoS", ok, detail)
 
-    def _frames(self, slices: list[int]) -> None:
+    def _streams_reach_us(self) -> bool:
+        """Drive slices until the robot's odometry and tf have reached the suite, proof that the
+        robot's publishers have matched its subscriptions: the robot publishes them only to
+        subscribers it has matched, and what it published before is not for us (volatile)."""
         n = self.node
-        self.spin_until(lambda: len(n.odom) >= len(slices) and len(n.tf) >= len(slices), 5.0)
-        stamps = {
-            (r.header.stamp.sec, r.header.stamp.nanosec)
-            for k, r in n.rewards.items()
-            if k in slices
-        }
-        odom = [o for o in n.odom if (o.header.stamp.sec, o.header.stamp.nanosec) in stamps]
-        frames = all(o.header.frame_id == "odom" and o.child_frame_id == "base_link" for o in odom)
+        deadline = time.monotonic() + self.timeout
+        while not (n.odom and n.tf):
+            k = max(n.states)
+            n.cmd.publish(StepCommand(slice=k, up=_tripod(k), strategy="conformance"))
+            answered = self.spin_until(lambda k=k: k in n.rewards and k + 1 in n.states)
+            if not answered or time.monotonic() > deadline:
+                return False
+            self.spin_until(lambda: bool(n.odom and n.tf), 0.5)
+        return True
+
+    def _frames(self, slices: list[int]) -> None:
+        """Odometry and tf of the checked slices, for consistency: a reader may miss messages of
+        both (``contract.MAY_MISS``), so each that came must be right (frames, a reward's stamp,
+        tf at the odometry's pose), and at least one must come."""
+        n = self.node
+        stamps = {_stamp(r) for k, r in n.rewards.items() if k in slices}
+        self.spin_until(lambda: stamps <= {_stamp(o) for o in n.odom})
+        # each odometry goes out with the leg states that open a slice, stamped like them: for
+        # every slice executed, like its reward; the robot's first one has no reward before it
+        opened = {_stamp(s) for s in n.states.values()}
+        unmatched = [o for o in n.odom if _stamp(o) not in opened]
+        odom = [o for o in n.odom if _stamp(o) in stamps]
         tf = [t for m in n.tf for t in m.transforms]
-        tf_ok = bool(tf) and all(
-            t.header.frame_id == "odom" and t.child_frame_id == "base_link" for t in tf
-        )
-        same = {(t.header.stamp.sec, t.header.stamp.nanosec): t.transform.translation for t in tf}
+        frames = all(o.header.frame_id == "odom" and o.child_frame_id == "base_link" for o in odom)
+        frames &= all(t.header.frame_id == "odom" and t.child_frame_id == "base_link" for t in tf)
+        same = {_stamp(t): t.transform.translation for t in tf}
+        pairs = [(o, same[_stamp(o)]) for o in odom if _stamp(o) in same]
         matches = all(
-            (k := (o.header.stamp.sec, o.header.stamp.nanosec)) in same
-            and math.isclose(same[k].x, o.pose.pose.position.x)
-            and math.isclose(same[k].y, o.pose.pose.position.y)
-            for o in odom
+            math.isclose(p.x, o.pose.pose.position.x) and math.isclose(p.y, o.pose.pose.position.y)
+            for o, p in pairs
         )
         self.record(
             "odometry and tf: odom -> base_link, stamped like the slice's reward",
-            len(odom) == len(slices) and frames and tf_ok and matches,
-            f"{len(odom)} of {len(slices)} slices",
+            bool(pairs) and frames and matches and not unmatched,
+            f"{len(odom)} of {len(slices)} slices (a reader may miss some)"
+            + (f", {len(unmatched)} stamped like no leg states" if unmatched else ""),
         )
+
+
+def _stamp(msg) -> tuple[int, int]:
+    return msg.header.stamp.sec, msg.header.stamp.nanosec
 
 
 def _tripod(slice_: int) -> list[bool]:
