@@ -1,9 +1,14 @@
 #!/usr/bin/env bash
 # The test command of the README: set up (idempotent), lint, then every test (core, graph over
 # DDS, installed executables). Extra arguments go to pytest.
+# FREEGAIT_BUSY_CORES=N keeps N cores busy for the whole run, as on a machine several times slower
+# than this one: N busy loops at normal priority, each ending when this script ends (killed or not).
 set -euo pipefail
 ws="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
 top="$(dirname "$ws")"
+for _ in $(seq "${FREEGAIT_BUSY_CORES:-0}"); do
+  (while kill -0 $$ 2>/dev/null; do :; done) </dev/null >/dev/null 2>&1 &
+done
 bash "$ws/setup.sh"
 # shellcheck source=env.sh
 source "$ws/env.sh"
