@@ -288,11 +288,15 @@ def test_a_foreign_unstable_command_is_refused_and_never_learned(graph):
     # for the live slice is the first one the sim gets.
     graph.executor.remove_node(learner)
     # what it published before is answered: its last increment is for slice learner.next, so
-    # the gait waits for the rules of the slice after it, which the robot is at
+    # the gait waits for the rules of the slice after it, which the robot is at (this node has
+    # that slice's leg states and the reward of the slice before)
     last = learner.next
     graph.spin_until(
         lambda: (
-            gait.waiting is not None and gait.waiting.slice == last + 1 and last + 1 in watch.states
+            gait.waiting is not None
+            and gait.waiting.slice == last + 1
+            and last + 1 in watch.states
+            and last in watch.rewards
         )
     )
     live = max(watch.states)
