@@ -185,7 +185,7 @@ def test_recorder_process_keeps_every_slice_of_the_learning_graph(domain_id, tmp
     first, last = s["slices"][0], s["slices"][-1]
     assert s["slices"] == list(range(first, first + 500))
     assert set(range(s["states"][0], last + 1)) <= set(s["states"])
-    assert s["states"][0] - first < 100
+    assert s["states"][0] - first <= 100  # at most the reward history's 100
 
 
 def test_learning_graph_as_processes_walks_in_realtime(graph, tmp_path):

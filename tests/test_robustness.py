@@ -162,20 +162,22 @@ def test_fuzzing_every_input_of_the_learning_graph_crashes_nothing(graph, tmp_pa
         graph.spin_until(lambda: len(watch.rewards) >= 50, timeout=60)
         fuzzer = graph.add(Fuzzer, seed=1)
         graph.spin_until(lambda: all(p.get_subscription_count() for p in fuzzer.pubs.values()))
-        deadline = time.monotonic() + 5.0
-        while time.monotonic() < deadline:  # several seconds of fuzz, ~1000 messages a second
+        deadline = time.monotonic() + 120
+        while fuzzer.sent < 3000:  # thousands of messages, as fast as this process sends them
+            assert time.monotonic() < deadline
             for _ in range(20):
                 fuzzer.send()
             graph.executor.spin_once(timeout_sec=0.01)
-        assert fuzzer.sent > 1000
-        # this process fell behind the graph while it fuzzed: take what is queued first
-        drained = time.monotonic() + 3.0
-        graph.spin_until(lambda: time.monotonic() > drained)
-        # the robot walks on: a teleop gives a heading again, and it advances
-        after = max(watch.rewards)
-        watch.vel.publish(Twist(linear=Vector3(x=0.1)))
-        graph.spin_until(lambda: len([k for k in watch.rewards if k > after]) >= 300, timeout=60)
-        later = [watch.rewards[k] for k in sorted(watch.rewards) if k > after + 100]
+        # the robot walks on: a teleop gives a heading again (one that no fuzzed cmd_vel has),
+        # and from the slice it takes effect on, it advances
+        watch.vel.publish(Twist(linear=Vector3(x=0.3, y=0.1)))
+
+        def after() -> list[int]:
+            at = [k for k, s in watch.states.items() if s.heading == math.atan2(0.1, 0.3)]
+            return [k for k in watch.rewards if at and k >= min(at)]
+
+        graph.spin_until(lambda: len(after()) >= 300, timeout=120)
+        later = [watch.rewards[k] for k in sorted(after())[100:]]
         # it steps and advances (learning from scratch, its first slices are slow)
         assert not any(r.held for r in later) and sum(r.advance for r in later) > 0.2
         nodes = processes_with(f"--params-file {layer}", exclude=launcher.pid)

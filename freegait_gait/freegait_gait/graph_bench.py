@@ -61,6 +61,9 @@ from freegait_msgs.msg import LegStates, Reward, StepCommand
 from freegait_msgs.node_main import stop_on_signal
 
 CONFIG = Path(get_package_share_directory("freegait_gait")) / "config"
+SLICE_DEADLINE = 60.0
+"""How long a measurement waits for its count to move [s]: only a graph that never runs waits it
+out (on a loaded machine a graph can take seconds to start)."""
 
 
 class Ping(Node):
@@ -186,10 +189,15 @@ def measure(session: Session, progress, pids: dict[str, int], seconds: float, wa
     ``seconds`` after ``warmup`` seconds. ``progress()`` is (time [s], count) of the newest count;
     the window starts and ends when it moves, and the CPU is read there."""
     session.spin_for(warmup)
-    before = progress()
-    session.spin_for(5.0, until=lambda: progress() != before)
+    before = progress()[1]
+    # the window opens when the count moves (a graph still starting on a loaded machine counts
+    # nothing yet) and closes at its first move ``seconds`` later; each wait has a deadline
+    session.spin_for(SLICE_DEADLINE, until=lambda: progress()[1] != before)
     (t0, n0), cpu0 = progress(), {name: _cpu_s(pid) for name, pid in pids.items()}
-    session.spin_for(seconds + 5.0, until=lambda: progress()[0] - t0 >= seconds)
+    session.spin_for(
+        seconds + SLICE_DEADLINE,
+        until=lambda: progress()[0] - t0 >= seconds and progress()[1] != n0,
+    )
     (t1, n1), cpu1 = progress(), {name: _cpu_s(pid) for name, pid in pids.items()}
     if n1 <= n0:
         raise RuntimeError(f"no slice in {t1 - t0:.1f} s")
