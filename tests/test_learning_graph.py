@@ -53,7 +53,10 @@ def add_sim(graph, seed: int) -> SimNode:
     )
 
 
-def test_lockstep_learning_over_dds_equals_the_in_process_run(graph):
+@pytest.mark.parametrize(
+    "switches", [{}, {"n_step": 3, "gamma": 0.8, "average_values": True}], ids=["paper", "n_step"]
+)
+def test_lockstep_learning_over_dds_equals_the_in_process_run(graph, switches):
     add_sim(graph, SEED)
     graph.add(
         GaitNode,
@@ -62,7 +65,11 @@ def test_lockstep_learning_over_dds_equals_the_in_process_run(graph):
     # snapshots every 3 slices: they come on their own topic, interleaved with the increments
     graph.add(
         LearnerNode,
-        parameter_overrides=[Parameter("seed", value=SEED), Parameter("snapshot_every", value=3)],
+        parameter_overrides=[
+            Parameter("seed", value=SEED),
+            Parameter("snapshot_every", value=3),
+            *(Parameter(name, value=value) for name, value in switches.items()),
+        ],
     )
     watch = graph.add(Driver)
     messages: list[RuleSet] = []
@@ -70,7 +77,7 @@ def test_lockstep_learning_over_dds_equals_the_in_process_run(graph):
     watch.create_subscription(RuleSet, RULES_SNAPSHOT, messages.append, LATCHED_QOS)
     graph.spin_until(lambda: any(m.slice >= SLICES and not m.snapshot for m in messages), 60)
 
-    reference = learn("partial_rules", SCENARIOS["headings"], SEED, SLICES)
+    reference = learn("partial_rules", SCENARIOS["headings"], SEED, SLICES, **switches)
     commands = {c.slice: up_mask(c.up) for c in watch.commands}
     assert [commands[k] for k in range(SLICES)] == reference.actions.tolist()
     assert [watch.rewards[k].advance for k in range(SLICES)] == reference.rewards.tolist()

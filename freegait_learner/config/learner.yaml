@@ -40,3 +40,7 @@
     tie_break: true
     # Create rules when the target falls outside the winner's interval q +- 2 eps (our choice; off: when the winner's error exceeds the empty rule's e, JAIR).
     create_on_miss: true
+    # Rewards in a target before it bootstraps: q* = c (r + gamma r' + ... + gamma^n v), a slice learned n - 1 slices after it ran (our switch, freegait_learner.returns; 1: the paper's one-step target).
+    n_step: 1
+    # The target scaled by c = 1 - gamma: values about a reward's size [m per slice] whatever gamma and n_step, and the bootstrapped value damped to (1 - gamma) gamma^n (our switch, freegait_learner.returns; off: discounted sums, the paper's).
+    average_values: false

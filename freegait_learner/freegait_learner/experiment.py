@@ -223,6 +223,7 @@ def learn(
     blocked = np.empty(slices, dtype=bool)
     for k in range(slices):
         if k == 0 or (episode and k % episode == 0):
+            learner.cut()  # an episode's rewards do not follow from the last one's actions
             state, _ = hexapod.reset(seed=seed, options=options)
             situation = features(state.lifted, state.rear_margin)
         action = learner.act(situation, act_rng)

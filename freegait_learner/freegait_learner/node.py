@@ -276,7 +276,9 @@ class LearnerNode(Node):
     # -- work -------------------------------------------------------------------------------
 
     def new_run(self, stream: Stream) -> None:
-        """A robot's run starts: the gait nodes get the rules for it."""
+        """A robot's run starts: the gait nodes get the rules for it; the slices of its old run
+        still waiting for an n-step target are dropped."""
+        self.learner.cut(stream.name)
         if not self.fleet or not self.count:
             self.publish_snapshot(stream)
 
@@ -289,6 +291,8 @@ class LearnerNode(Node):
         came (realtime mode can overwrite them)."""
         for k, kind in stream.ready():
             changed, removed = [], []
+            if kind != "learn":  # the robot's slices break here (n_step: the waiting ones go)
+                self.learner.cut(stream.name)
             if kind == "lost":
                 stream.lost += 1
                 self.get_logger().warn(
@@ -323,7 +327,12 @@ class LearnerNode(Node):
         lr.observe(
             features(state.lifted, state.rear_margin), int(np.flatnonzero(ACTIONS == executed)[0])
         )
-        lr.learn(reward.advance, features(following.lifted, following.rear_margin), self.rng)
+        lr.learn(
+            reward.advance,
+            features(following.lifted, following.rear_margin),
+            self.rng,
+            stream.name,
+        )
         return lr.updated_ids + lr.created_ids, lr.removed_ids
 
     def save(self) -> None:

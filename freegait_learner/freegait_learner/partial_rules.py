@@ -12,12 +12,13 @@ with an action when ``action & command_mask == command_values``.
 
 from __future__ import annotations
 
-from collections.abc import Sequence
+from collections.abc import Hashable, Sequence
 from dataclasses import dataclass
 
 import numpy as np
 
 from freegait_gait.rules import relations
+from freegait_learner.returns import Returns
 from freegait_msgs.params import param
 from freegait_msgs.robot import CIRCUIT, STABLE_UP_MASKS
 
@@ -86,6 +87,18 @@ class PartialRuleParams:
         True,
         "Create rules when the target falls outside the winner's interval q +- 2 eps (our "
         "choice; off: when the winner's error exceeds the empty rule's e, JAIR).",
+    )
+    n_step: int = param(
+        1,
+        "Rewards in a target before it bootstraps: q* = c (r + gamma r' + ... + gamma^n v), a "
+        "slice learned n - 1 slices after it ran (our switch, freegait_learner.returns; 1: the "
+        "paper's one-step target).",
+    )
+    average_values: bool = param(
+        False,
+        "The target scaled by c = 1 - gamma: values about a reward's size [m per slice] whatever "
+        "gamma and n_step, and the bootstrapped value damped to (1 - gamma) gamma^n (our switch, "
+        "freegait_learner.returns; off: discounted sums, the paper's).",
     )
 
 
@@ -282,6 +295,7 @@ class PartialRuleLearner:
         self.params = params or PartialRuleParams()
         self.rules = rules if rules is not None else RuleSet.initial(self.params.initial_error)
         self._last: tuple[int, int] | None = None  # (situation, action index)
+        self.returns = Returns(self.params.n_step, self.params.gamma, self.params.average_values)
         self.target: float | None = None  # q* of the last update
         self.created_ids: list[int] = []
         self.removed_ids: list[int] = []
@@ -308,16 +322,24 @@ class PartialRuleLearner:
         """Record the situation and the action executed (when another component chose it)."""
         self._last = (situation, action)
 
-    def learn(self, reward: float, next_situation: int, rng: np.random.Generator) -> None:
+    def learn(
+        self, reward: float, next_situation: int, rng: np.random.Generator, stream: Hashable = 0
+    ) -> None:
         """Update the statistics of the rules that predicted the executed action, then create
-        and eliminate rules (SPEC §3)."""
+        and eliminate rules (SPEC §3). With ``n_step`` > 1 the slice learned is the one
+        ``n_step`` - 1 slices before this one in ``stream`` (none while fewer have run)."""
         if self._last is None:
             raise RuntimeError("learn() before act() or observe()")
         p, r = self.params, self.rules
-        situation, action = self._last
-        self.created_ids, self.removed_ids = [], []
-        # target q* = r + gamma v(s'), v(s') the best winner value in the new situation
-        target = reward + p.gamma * float(np.max(self.values(next_situation)))
+        self.created_ids, self.removed_ids, self.updated_ids = [], [], []
+        ready = self.returns.push(*self._last, reward, stream)
+        if ready is None:
+            self.target = None
+            return
+        situation, action, part = ready
+        # target q* = r + gamma v(s'), v(s') the best winner value in the new situation (n_step,
+        # average_values: freegait_learner.returns)
+        target = part + self.returns.discount * float(np.max(self.values(next_situation)))
         self.target = target
         rows = np.flatnonzero(r.active(situation) & r.accordance(ACTIONS[[action]])[:, 0])
         eps = r.blended_error(p)[rows]
@@ -344,6 +366,11 @@ class PartialRuleLearner:
             self._create(rows, error, target, rng)
         if len(r) > p.mu:
             self._eliminate()
+
+    def cut(self, stream: Hashable = 0) -> None:
+        """The stream of slices breaks (a slice held or lost, a new run, a reset): the slices
+        still waiting for their n-step target are dropped."""
+        self.returns.cut(stream)
 
     def _create(
         self, rows: np.ndarray, error: np.ndarray, target: float, rng: np.random.Generator

@@ -3,11 +3,13 @@ features (4096 situations), the same 18 actions and the same reward. Pure Python
 
 from __future__ import annotations
 
+from collections.abc import Hashable
 from dataclasses import dataclass
 
 import numpy as np
 
 from freegait_learner.partial_rules import ACTIONS
+from freegait_learner.returns import Returns
 from freegait_msgs.params import param
 
 
@@ -27,6 +29,16 @@ class QLearningParams:
         "Initial value of every entry [m]: optimistic (above the largest return at gamma 0.5, "
         "0.057 / (1 - 0.5) = 0.114), so that every action is tried (our choice).",
     )
+    n_step: int = param(
+        1,
+        "Rewards in a target before it bootstraps, as the partial-rule learner's n_step "
+        "(freegait_learner.returns; 1: Watkins's one-step target).",
+    )
+    average_values: bool = param(
+        False,
+        "The target scaled by 1 - gamma, as the partial-rule learner's average_values; "
+        "initial_q is then compared with a reward, not a return.",
+    )
 
 
 class QLearner:
@@ -37,6 +49,7 @@ class QLearner:
         self.params = params or QLearningParams()
         self.q = np.full((4096, len(ACTIONS)), self.params.initial_q)
         self._last: tuple[int, int] | None = None
+        self.returns = Returns(self.params.n_step, self.params.gamma, self.params.average_values)
 
     def act(self, situation: int, rng: np.random.Generator) -> int:
         explore = rng.random() < self.params.epsilon
@@ -54,8 +67,16 @@ class QLearner:
         """The action of largest Q (the first on a tie), without exploration."""
         return int(np.argmax(self.q[situation]))
 
-    def learn(self, reward: float, next_situation: int, rng: np.random.Generator) -> None:
-        s, a = self._last
-        p = self.params
-        target = reward + p.gamma * self.q[next_situation].max()
-        self.q[s, a] += p.alpha * (target - self.q[s, a])
+    def learn(
+        self, reward: float, next_situation: int, rng: np.random.Generator, stream: Hashable = 0
+    ) -> None:
+        ready = self.returns.push(*self._last, reward, stream)
+        if ready is None:
+            return
+        s, a, part = ready
+        target = part + self.returns.discount * self.q[next_situation].max()
+        self.q[s, a] += self.params.alpha * (target - self.q[s, a])
+
+    def cut(self, stream: Hashable = 0) -> None:
+        """The stream of slices breaks: the slices waiting for their target are dropped."""
+        self.returns.cut(stream)

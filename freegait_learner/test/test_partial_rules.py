@@ -55,6 +55,41 @@ def test_statistics_update_by_hand():
     assert confidence(2, 0.8, 7) == pytest.approx(0.8 * (2 / 7) ** 2 * (3 - 4 / 7))
 
 
+def test_an_n_step_target_by_hand():
+    # n_step 2, average_values, gamma 0.5: slice 0 is learned once slice 1's reward is known,
+    # toward q* = (1 - 0.5) (r0 + 0.5 r1 + 0.25 v(s2)), s2 = 0 where R0 wins every action.
+    params = PartialRuleParams(gamma=0.5, alpha=0.05, beta=0.8, eta=7, tau=0, n_step=2,
+                               average_values=True)  # fmt: skip
+    learner = PartialRuleLearner(params, three_rules())
+    action = int(np.flatnonzero(ACTIONS == 0b000010)[0])  # leg 2 up
+    rng = np.random.default_rng(0)
+    learner.observe(situation=0b1, action=action)
+    learner.learn(reward=0.05, next_situation=0b1, rng=rng)
+    assert learner.target is None and learner.updated_ids == []  # waits for slice 1's reward
+    assert learner.rules.updates.tolist() == [0, 10, 3]
+    learner.observe(situation=0b1, action=0)  # nothing up: R2 (leg 2 up) not in accordance
+    learner.learn(reward=0.03, next_situation=0, rng=rng)
+    assert learner.target == pytest.approx(0.5 * (0.05 + 0.5 * 0.03 + 0.25 * 0.02))
+    assert learner.updated_ids == [0, 1, 2]  # slice 0's rules, R2 among them
+    assert learner.rules.q[0] == pytest.approx(learner.target)  # R0's first update: rate 1
+
+
+def test_a_break_in_a_stream_drops_its_slices_not_yet_learned():
+    learner = PartialRuleLearner(PartialRuleParams(n_step=3, tau=0), three_rules())
+    rng = np.random.default_rng(0)
+    for stream, reward in [("a", 0.01), ("b", 0.02), ("a", 0.01), ("b", 0.02)]:
+        learner.observe(situation=0b1, action=0)
+        learner.learn(reward, 0, rng, stream)
+    learner.cut("a")  # robot a held a slice: its two slices waiting are dropped
+    for stream in ["a", "a", "b"]:
+        learner.observe(situation=0b1, action=0)
+        learner.learn(0.01, 0, rng, stream)
+    # a: two slices since the break, not yet three; b: its third slice, its first learned, with
+    # v(0) = 0.02 (R0 wins every action there, not updated before)
+    assert learner.rules.updates[0] == 1
+    assert learner.target == pytest.approx(0.02 + 0.5 * 0.02 + 0.25 * 0.01 + 0.125 * 0.02)
+
+
 def test_target_inside_the_interval_raises_the_confidence_index():
     params = PartialRuleParams(gamma=0.0, tau=0)
     learner = PartialRuleLearner(params, three_rules())
@@ -239,6 +274,20 @@ def test_q_learning_update_by_hand():
     learner.learn(0.04, 9, np.random.default_rng(0))
     # q = 0.2 + 0.1 * (0.04 + 0.5 * 0.2 - 0.2) = 0.194
     assert learner.q[5, action] == pytest.approx(0.194)
+    assert np.count_nonzero(learner.q != 0.2) == 1
+
+
+def test_q_learning_n_step_update_by_hand():
+    params = QLearningParams(gamma=0.5, alpha=0.1, epsilon=0.0, initial_q=0.2, n_step=2)
+    learner = QLearner(params)
+    rng = np.random.default_rng(0)
+    first = learner.act(5, rng)
+    learner.learn(0.04, 9, rng)
+    assert np.all(learner.q == 0.2)  # slice 0 waits for slice 1's reward
+    learner.act(9, rng)
+    learner.learn(0.02, 7, rng)
+    # q = 0.2 + 0.1 * (0.04 + 0.5 * 0.02 + 0.25 * 0.2 - 0.2) = 0.19
+    assert learner.q[5, first] == pytest.approx(0.19)
     assert np.count_nonzero(learner.q != 0.2) == 1
 
 
