@@ -14,7 +14,12 @@ quarter of the run (mean ± sd over seeds):
   has an empty command (in accordance with every action), its order (literals in its view and
   command), its confidence c / beta, and the share of its predictions that missed (the target
   outside its interval q ± 2 eps); and the rules created per slice, with the median age (in
-  slices) of the rules eliminated.
+  slices) of the rules eliminated;
+* the gap to the tripod, which is a policy of the paper's 12 features (``feature_tripod``: the
+  lifted bits alone): the learned gait deployed greedily on an unseen robot (seed + 1000, a
+  quarter of the run, as ``learning_curve``) against that tripod on the same robot, how often
+  the greedy action departs from the tripod's, how many departures lift a part of the tripod's
+  legs, and how much more the rules value the departure than the tripod's action.
 """
 
 from __future__ import annotations
@@ -27,6 +32,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from freegait_gait.rules import ccn, relations
+from freegait_gait.strategies import Decision
 from freegait_learner.experiment import (
     LEARNERS,
     agent_override,
@@ -35,12 +41,16 @@ from freegait_learner.experiment import (
     run,
     scenario_params,
 )
+from freegait_learner.learned import decision
+from freegait_learner.learning_curve import UNSEEN
 from freegait_learner.partial_rules import (
     ACTIONS,
     PartialRuleLearner,
     confidence,
+    features,
     winners,
 )
+from freegait_msgs.robot import TRIPODS as TRIPOD_LEGS
 
 
 def _popcount(x: np.ndarray) -> np.ndarray:
@@ -56,7 +66,8 @@ class Watch:
     born: dict[int, int] = field(default_factory=dict)  # rule id -> slice it was created
     ages: list[int] = field(default_factory=list)  # of eliminated rules [slices]
     created: int = 0
-    _winner: tuple[float, float] | None = None  # executed winner's q and eps at act time
+    # slice -> the executed action's winner's q and eps when it acted, until the slice is learned
+    _winners: dict[int, tuple[float, float]] = field(default_factory=dict)
 
     def _set(self, name: str, k: int, value) -> None:
         if name not in self.columns:
@@ -76,7 +87,7 @@ class Watch:
             r, p = learner.rules, learner.params
             w = winners(r, situation, p)[action]
             eps = r.blended_error(p)[w]
-            self._winner = (r.q[w], eps)
+            self._winners[k] = (r.q[w], eps)  # the prediction, for when slice k is learned
             self._set("empty_rule", k, w == 0)
             self._set("empty_command", k, r.command_mask[w] == 0)
             order = _popcount(r.view_mask[[w]]) + _popcount(r.command_mask[[w]])
@@ -86,18 +97,67 @@ class Watch:
     def learned(self, k, learner) -> None:
         if not isinstance(learner, PartialRuleLearner):
             return
-        q, eps = self._winner
-        self._set("missed", k, abs(learner.target - q) > 2.0 * eps)
+        if learner.target is not None:  # slice j learned (n_step - 1 slices back)
+            j = k - learner.params.n_step + 1
+            q, eps = self._winners.pop(j)
+            self._set("missed", j, abs(learner.target - q) > 2.0 * eps)
         self.created += len(learner.created_ids)
         for rule in learner.created_ids:
             self.born[rule] = k
         self.ages += [k - self.born.pop(rule) for rule in learner.removed_ids if rule in self.born]
 
 
+TRIPODS = [sum(1 << (leg - 1) for leg in tripod) for tripod in TRIPOD_LEGS]
+"""Up masks of the two tripods, {1, 4, 5} and {2, 3, 6}."""
+
+
+def feature_tripod(situation: int) -> int:
+    """The tripod as a policy of the 12 features (an index into ``ACTIONS``): it reads only the
+    lifted bits. If a leg of {1, 4, 5} is in the air, lift {2, 3, 6} (the lifted legs come down),
+    else lift {1, 4, 5}."""
+    lifted = sum(1 << leg for leg in range(6) if situation >> (2 * leg) & 1)
+    up = TRIPODS[1] if lifted & TRIPODS[0] else TRIPODS[0]
+    return int(np.flatnonzero(ACTIONS == up)[0])
+
+
+class FeatureTripod:
+    """``feature_tripod`` as a gait strategy (for ``experiment.run``)."""
+
+    name = "feature_tripod"
+
+    def decide(self, slice_: int, lifted, rear_margin) -> Decision:
+        return decision(feature_tripod(features(lifted, rear_margin)), rear_margin)
+
+
+class AgainstTripod:
+    """A learner's greedy gait (``learned.Greedy``) that records, at each slice where its action
+    is not ``feature_tripod``'s, whether it lifts a part of the tripod's legs and how much more
+    the learner values it (its value minus the tripod action's [m])."""
+
+    name = "greedy"
+
+    def __init__(self, learner) -> None:
+        self.learner = learner
+        self.partial: list[bool] = []
+        self.preferred_by: list[float] = []
+
+    def decide(self, slice_: int, lifted, rear_margin) -> Decision:
+        situation = features(lifted, rear_margin)
+        action, tripod = self.learner.greedy(situation), feature_tripod(situation)
+        if action != tripod:
+            values = self.learner.values(situation)
+            self.partial.append(bool((ACTIONS[action] & ~ACTIONS[tripod]) == 0))
+            self.preferred_by.append(float(values[action] - values[tripod]))
+        return decision(action, rear_margin)
+
+
 def _diagnose(job) -> dict[str, float]:
     agent, params, seed, slices, overrides = job
     watch = Watch(slices)
-    learn(agent, params, seed, slices, watch=watch, **overrides)
+    learner = learn(agent, params, seed, slices, watch=watch, **overrides).learner
+    greedy = AgainstTripod(learner)
+    deployed = run(greedy, params, seed + UNSEEN, slices // 4).advance.mean()
+    tripod = run(FeatureTripod(), params, seed + UNSEEN, slices // 4).advance.mean()
     last = slice(-(slices // 4), None)
     cols = {name: col[last] for name, col in watch.columns.items()}
     exploring = cols["exploring"].astype(bool)
@@ -111,6 +171,11 @@ def _diagnose(job) -> dict[str, float]:
         "lost": cols["lost"].mean(),
         "held_up": cols["held_up"].mean(),
         "marginal": cols["marginal"].mean(),
+        "deployed": deployed,
+        "tripod": tripod,
+        "departures": len(greedy.partial) / (slices // 4),
+        "partial": np.mean(greedy.partial) if greedy.partial else np.nan,
+        "preferred_by": np.mean(greedy.preferred_by) if greedy.preferred_by else np.nan,
     }
     if "order" in cols:
         out |= {
@@ -139,6 +204,11 @@ ROWS = [
     ("missed", "winner's prediction missed (outside q ± 2 eps)", 100, ".1f%"),
     ("created", "rules created per slice", 1, ".2f"),
     ("age", "median age of eliminated rules [slices]", 1, ".0f"),
+    ("deployed", "deployed greedily on the unseen robot [mm/slice]", 1000, ".2f"),
+    ("tripod", "the tripod of the 12 features, same robot [mm/slice]", 1000, ".2f"),
+    ("departures", "deployed slices whose action is not the tripod's", 100, ".2f%"),
+    ("partial", "of those, a part of the tripod's legs", 100, ".1f%"),
+    ("preferred_by", "value of the departure over the tripod's action [mm]", 1000, ".2f"),
 ]
 
 

@@ -196,7 +196,33 @@ def test_diagnosis_breaks_down_what_the_run_did():
     rows = table({"q_learning": [{"advance": 0.02, "exploring": 0.5}, {"advance": 0.03}]})
     assert rows[2] == "| advance online [mm/slice] | 25.00 ± 5.00 |"
     assert rows[4] == "| slices exploring (action not greedy) | 50.0% ± 0.0 |"
-    assert rows[-1] == "| median age of eliminated rules [slices] |  |"
+    assert "| median age of eliminated rules [slices] |  |" in rows
+
+
+def test_the_tripod_is_a_policy_of_the_12_features_and_departures_from_it_are_counted():
+    from freegait_learner.diagnose import AgainstTripod, FeatureTripod
+
+    params = SCENARIOS["headings"]
+    for seed in (0, 1):  # on flat ground it is the slice-parity tripod, slice for slice
+        feature, parity = run(FeatureTripod(), params, seed, 300), run("tripod", params, seed, 300)
+        assert np.array_equal(feature.up, parity.up)
+        assert np.array_equal(feature.advance, parity.advance)
+
+    class LiftsFourAndFive:  # a "learner" whose greedy action is always legs 4 and 5 up
+        action = int(np.flatnonzero(ACTIONS == 0b011000)[0])
+
+        def greedy(self, situation):
+            return self.action
+
+        def values(self, situation):
+            return np.where(np.arange(len(ACTIONS)) == self.action, 0.03, 0.01)
+
+    against = AgainstTripod(LiftsFourAndFive())
+    run(against, params, 0, 50)
+    # slice 0, every leg down: the tripod lifts 1, 4, 5, of which 4, 5 are a part; from then
+    # on 4 and 5 are in the air, the tripod lifts 2, 3, 6, and 4, 5 are no part of it
+    assert against.partial == [True] + [False] * 49
+    assert against.preferred_by == pytest.approx([0.02] * 50)
 
 
 def test_the_baselines_environment_is_the_sim_and_its_reward():
