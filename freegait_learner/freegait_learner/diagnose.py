@@ -113,10 +113,11 @@ TRIPODS = [sum(1 << (leg - 1) for leg in tripod) for tripod in TRIPOD_LEGS]
 
 def feature_tripod(situation: int) -> int:
     """The tripod as a policy of the 12 features (an index into ``ACTIONS``): it reads only the
-    lifted bits. If a leg of {1, 4, 5} is in the air, lift {2, 3, 6} (the lifted legs come down),
-    else lift {1, 4, 5}."""
+    lifted bits. If a leg of {1, 4, 5} is in the air, lift {2, 3, 6}, else lift {1, 4, 5}; the
+    lifted legs come down, as every action of the learner with ``descend`` has them (after a
+    step out of phase, a leg of the triple to lift can still be in the air: it comes down)."""
     lifted = sum(1 << leg for leg in range(6) if situation >> (2 * leg) & 1)
-    up = TRIPODS[1] if lifted & TRIPODS[0] else TRIPODS[0]
+    up = (TRIPODS[1] if lifted & TRIPODS[0] else TRIPODS[0]) & ~lifted
     return int(np.flatnonzero(ACTIONS == up)[0])
 
 

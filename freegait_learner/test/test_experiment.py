@@ -200,7 +200,12 @@ def test_diagnosis_breaks_down_what_the_run_did():
 
 
 def test_the_tripod_is_a_policy_of_the_12_features_and_departures_from_it_are_counted():
-    from freegait_learner.diagnose import AgainstTripod, FeatureTripod
+    from freegait_learner.diagnose import AgainstTripod, FeatureTripod, feature_tripod
+
+    # legs 1 and 6 in the air (a step out of phase): lift 2, 3, 6, but 6 is up: it comes down
+    lifted_1_and_6 = 1 << 0 | 1 << 10
+    assert ACTIONS[feature_tripod(lifted_1_and_6)] == 0b000110
+    assert ACTIONS[feature_tripod(0)] == 0b011001  # every leg down: 1, 4, 5
 
     params = SCENARIOS["headings"]
     for seed in (0, 1):  # on flat ground it is the slice-parity tripod, slice for slice
