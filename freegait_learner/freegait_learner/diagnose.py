@@ -180,7 +180,7 @@ def _diagnose(job) -> dict[str, float]:
     }
     if "order" in cols:
         out |= {
-            name: cols[name].mean()
+            name: np.nanmean(cols[name])  # missed: the last n_step - 1 slices are not learned
             for name in ("empty_rule", "empty_command", "order", "confidence", "missed")
         }
         out["created"] = watch.created / slices
