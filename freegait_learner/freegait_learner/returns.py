@@ -14,7 +14,7 @@ and c = 1 - γ when it is on. Then values are about a reward's size (m per slice
 n, so the errors, the redundancy threshold and the initial error keep their scale, and the
 bootstrapped value enters damped, with weight (1 - γ) γ^n (0.10 at γ 0.8, n 3): the target is
 mostly the rewards that followed the action, and little the value of a situation that aliases
-many postures. (Scaling the rewards alone, a true discounted average, learned worse: README.)
+many postures.
 
 Pure Python; a stream is any key (one robot of a fleet). A break in a stream (a held or lost
 slice, a new run, an episode's reset) drops its slices not learned yet: their rewards no longer
