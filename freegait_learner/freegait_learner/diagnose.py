@@ -19,7 +19,9 @@ quarter of the run (mean ± sd over seeds):
   lifted bits alone): the learned gait deployed greedily on an unseen robot (seed + 1000, a
   quarter of the run, as ``learning_curve``) against that tripod on the same robot, how often
   the greedy action departs from the tripod's, how many departures lift a part of the tripod's
-  legs, and how much more the rules value the departure than the tripod's action.
+  legs, and how much more the rules value the departure than the tripod's action; along the
+  tripod's own run, the value the rules give its action against what it gets there (the
+  learner's own target's recursion over the rewards that followed, ``Returns.of_run``).
 """
 
 from __future__ import annotations
@@ -122,12 +124,21 @@ def feature_tripod(situation: int) -> int:
 
 
 class FeatureTripod:
-    """``feature_tripod`` as a gait strategy (for ``experiment.run``)."""
+    """``feature_tripod`` as a gait strategy (for ``experiment.run``); given a learner, it
+    records the value the learner gives each action it takes [m]."""
 
     name = "feature_tripod"
 
+    def __init__(self, learner=None) -> None:
+        self.learner = learner
+        self.values: list[float] = []
+
     def decide(self, slice_: int, lifted, rear_margin) -> Decision:
-        return decision(feature_tripod(features(lifted, rear_margin)), rear_margin)
+        situation = features(lifted, rear_margin)
+        action = feature_tripod(situation)
+        if self.learner is not None:
+            self.values.append(float(self.learner.values(situation)[action]))
+        return decision(action, rear_margin)
 
 
 class AgainstTripod:
@@ -158,7 +169,12 @@ def _diagnose(job) -> dict[str, float]:
     learner = learn(agent, params, seed, slices, watch=watch, **overrides).learner
     greedy = AgainstTripod(learner)
     deployed = run(greedy, params, seed + UNSEEN, slices // 4).advance.mean()
-    tripod = run(FeatureTripod(), params, seed + UNSEEN, slices // 4).advance.mean()
+    along = FeatureTripod(learner)
+    walked = run(along, params, seed + UNSEEN, slices // 4).advance
+    tripod = walked.mean()
+    # what the rules give the tripod's action along its own run, against what it gets there
+    # (the learner's own target; the last 200 slices dropped: no run after them)
+    returns = learner.returns.of_run(walked)[:-200]
     last = slice(-(slices // 4), None)
     cols = {name: col[last] for name, col in watch.columns.items()}
     exploring = cols["exploring"].astype(bool)
@@ -177,6 +193,8 @@ def _diagnose(job) -> dict[str, float]:
         "departures": len(greedy.partial) / (slices // 4),
         "partial": np.mean(greedy.partial) if greedy.partial else np.nan,
         "preferred_by": np.mean(greedy.preferred_by) if greedy.preferred_by else np.nan,
+        "tripod_value": np.mean(along.values[:-200]),
+        "tripod_return": np.mean(returns),
     }
     if "order" in cols:
         out |= {
@@ -210,6 +228,8 @@ ROWS = [
     ("departures", "deployed slices whose action is not the tripod's", 100, ".2f%"),
     ("partial", "of those, a part of the tripod's legs", 100, ".1f%"),
     ("preferred_by", "value of the departure over the tripod's action [mm]", 1000, ".2f"),
+    ("tripod_value", "value of the tripod's action along its own run [mm]", 1000, ".2f"),
+    ("tripod_return", "what the tripod gets there (the learner's target) [mm]", 1000, ".2f"),
 ]
 
 

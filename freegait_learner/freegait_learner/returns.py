@@ -24,7 +24,7 @@ follow from their actions.
 from __future__ import annotations
 
 from collections import deque
-from collections.abc import Hashable
+from collections.abc import Hashable, Sequence
 
 
 class Returns:
@@ -63,3 +63,15 @@ class Returns:
     def cut(self, stream: Hashable = 0) -> None:
         """The stream breaks here: its waiting slices are dropped."""
         self.pending.pop(stream, None)
+
+    def of_run(self, rewards: Sequence[float]) -> list[float]:
+        """What the targets estimate for each slice of a run that earned ``rewards`` [m], the
+        value of its action under the policy that ran it: the targets' recursion, q_t =
+        c (r_t + ... + γ^(n-1) r_(t+n-1)) + c γ^n q_(t+n), taken backwards, with nothing after
+        the run's end (so its last slices are undervalued)."""
+        q = [0.0] * (len(rewards) + self.n)
+        for t in range(len(rewards) - 1, -1, -1):
+            rs = rewards[t : t + self.n]
+            part = self.scale * sum(self.gamma**j * r for j, r in enumerate(rs))
+            q[t] = part + self.discount * q[t + self.n]
+        return q[: len(rewards)]

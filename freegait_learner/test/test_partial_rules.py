@@ -90,6 +90,16 @@ def test_a_break_in_a_stream_drops_its_slices_not_yet_learned():
     assert learner.target == pytest.approx(0.02 + 0.5 * 0.02 + 0.25 * 0.01 + 0.125 * 0.02)
 
 
+def test_what_the_targets_estimate_along_a_run_by_hand():
+    from freegait_learner.returns import Returns
+
+    # one-step, sums: q_t = r_t + 0.5 q_(t+1), nothing after the end
+    assert Returns(1, 0.5, False).of_run([0.04, 0.02]) == pytest.approx([0.05, 0.02])
+    # n 2, averages: q_t = 0.5 (r_t + 0.5 r_(t+1)) + 0.5 * 0.25 q_(t+2)
+    q = Returns(2, 0.5, True).of_run([0.04, 0.02, 0.02])
+    assert q == pytest.approx([0.025 + 0.125 * 0.01, 0.015, 0.01])
+
+
 def test_target_inside_the_interval_raises_the_confidence_index():
     params = PartialRuleParams(gamma=0.0, tau=0)
     learner = PartialRuleLearner(params, three_rules())

@@ -323,8 +323,8 @@ class Suite:
 
     def _frames(self, slices: list[int]) -> None:
         """Odometry and tf of the checked slices, for consistency: a reader may miss messages of
-        both (``contract.MAY_MISS``), so each that came must be right (frames, a reward's stamp,
-        tf at the odometry's pose), and at least one must come."""
+        both (``contract.MAY_MISS``), so each that came must be right (frames, the stamp of the
+        leg states it went out with, tf at the odometry's pose), and at least one must come."""
         n = self.node
         stamps = {_stamp(r) for k, r in n.rewards.items() if k in slices}
         self.spin_until(lambda: stamps <= {_stamp(o) for o in n.odom})
