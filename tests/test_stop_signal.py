@@ -133,6 +133,30 @@ def test_a_signal_that_lands_in_a_finalizer_is_recorded_not_raised(monkeypatch):
         signal.signal(signal.SIGINT, before[1])
 
 
+def test_after_a_stop_a_console_script_ignores_more_stop_signals(tmp_path, monkeypatch):
+    # The node's own handling records the stop and ignores the rest; the console script's, around
+    # it, must not put the default action back: a second Ctrl-C 2 ms later killed the process.
+    from freegait_msgs.startup import quietly
+
+    (tmp_path / "stopped_node.py").write_text(
+        "import signal\n"
+        "from freegait_msgs.node_main import stop_on_signal\n"
+        "def main():\n"
+        "    with stop_on_signal():\n"
+        "        signal.raise_signal(signal.SIGINT)\n"
+        "    return 0\n"
+    )
+    monkeypatch.syspath_prepend(str(tmp_path))
+    before = signal.getsignal(signal.SIGTERM), signal.getsignal(signal.SIGINT)
+    try:
+        assert quietly("stopped_node")() == 0
+        assert signal.getsignal(signal.SIGINT) is signal.SIG_IGN
+        assert signal.getsignal(signal.SIGTERM) is signal.SIG_IGN
+    finally:
+        signal.signal(signal.SIGTERM, before[0])
+        signal.signal(signal.SIGINT, before[1])
+
+
 def _importing_rclpy(pid: int) -> bool:
     """rclpy's extension is loaded into the process: it is importing rclpy, so its own code has
     started (rclpy is imported only by the executable's module), and the node is not up yet."""

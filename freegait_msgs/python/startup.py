@@ -48,6 +48,14 @@ class StopSignals:
         for sig in STOP_SIGNALS:
             signal.signal(sig, signal.SIG_IGN if self.received else self.previous[sig])
 
+    def ignore(self) -> None:
+        """The process ends: every stop signal from here on is ignored. (Putting back what came
+        before would undo the ignoring of a stop that a handler inside recorded: a second Ctrl-C
+        would then kill the process by the default action.)"""
+        self.armed = False
+        for sig in STOP_SIGNALS:
+            signal.signal(sig, signal.SIG_IGN)
+
 
 def _in_finalizer(frame) -> bool:
     while frame is not None:
@@ -68,6 +76,6 @@ def quietly(module: str) -> Callable[[], int]:
         except KeyboardInterrupt:
             return 0
         finally:
-            stops.restore()
+            stops.ignore()  # main() has returned or raised: the process is ending
 
     return main
