@@ -76,7 +76,7 @@ class InputGuard:
 
 
 @contextlib.contextmanager
-def stop_on_signal() -> Iterator[list[int]]:
+def stop_on_signal(interrupt: bool = True) -> Iterator[list[int]]:
     """Run the body until Ctrl-C or SIGTERM, which end it quietly; yield the signals received.
 
     Enter it before ``rclpy.init`` so that rclpy's signal handlers chain to this one. SIGTERM (what
@@ -89,8 +89,10 @@ def stop_on_signal() -> Iterator[list[int]]:
     failure: a message being taken (pybind11 reports the interrupt as "Unable to convert call
     argument"), a publish from a callback that was running ("publisher's context is invalid").
     When it ends after a stop signal, more of them are ignored: the process is stopping.
+    ``interrupt`` False: the signals are only recorded (``run_node``: rclpy's handler stops the
+    spin).
     """
-    stops = StopSignals()
+    stops = StopSignals(interrupt)
     try:
         yield stops.received
     except BaseException as exc:
@@ -119,9 +121,18 @@ def run_node(
 
     A ``startup_errors`` exception from ``factory`` (a bad parameter, an unreadable file) is logged
     as ``cannot start: <reason>`` and gives exit code 1.
+
+    A stop signal raises nothing here: rclpy's own handler (installed by ``rclpy.init``) shuts
+    the context down, and the spin ends between callbacks. A KeyboardInterrupt raised wherever the
+    signal lands could leave rclpy's objects half built (a ``Task`` interrupted in its
+    ``__init__``, whose ``__del__`` then printed a traceback). A signal that came before rclpy's
+    handler was in ends the node before it is built.
     """
-    with stop_on_signal():
+    with stop_on_signal(interrupt=False) as received:
         rclpy.init(args=args)
+        if received:
+            rclpy.try_shutdown()
+            return 0
         try:
             node = factory()
         except startup_errors as exc:

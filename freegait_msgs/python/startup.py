@@ -29,12 +29,14 @@ class StopSignals:
     Not inside a finalizer: a signal handled while a ``__del__`` runs (rclpy's futures have one)
     would be printed as "Exception ignored in ..." and lost. There it raises nothing; rclpy's own
     handler, which runs first once ``rclpy.init`` has installed it, has shut the context down, so
-    the spin ends all the same.
+    the spin ends all the same. With ``interrupt`` False no signal raises: a spinning node is
+    stopped by rclpy's handler alone, which shuts the context down and wakes the executor, at a
+    point between callbacks.
     """
 
-    def __init__(self) -> None:
+    def __init__(self, interrupt: bool = True) -> None:
         self.received: list[int] = []
-        self.armed = True  # False once the body has ended: no signal raises from then on
+        self.armed = interrupt  # False: no signal raises (from the start, or once the body ended)
         self.previous = {sig: signal.signal(sig, self.handle) for sig in STOP_SIGNALS}
 
     def handle(self, signum, frame) -> None:
