@@ -337,8 +337,8 @@ class PartialRuleLearner:
             self.target = None
             return
         situation, action, part = ready
-        # target q* = r + gamma v(s'), v(s') the best winner value in the new situation (n_step,
-        # average_values: freegait_learner.returns)
+        # target q* = part + discount v(s'), v(s') the best winner value in the new situation:
+        # r + gamma v(s') by default (n_step, average_values: freegait_learner.returns)
         target = part + self.returns.discount * float(np.max(self.values(next_situation)))
         self.target = target
         rows = np.flatnonzero(r.active(situation) & r.accordance(ACTIONS[[action]])[:, 0])

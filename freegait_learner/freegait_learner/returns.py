@@ -56,7 +56,7 @@ class Returns:
         waiting.append((situation, action, reward))
         if len(waiting) < self.n:
             return None
-        part = self.scale * sum(self.gamma**j * r for j, (_, _, r) in enumerate(waiting))
+        part = self._part([r for _, _, r in waiting])
         situation, action, _ = waiting.popleft()
         return situation, action, part
 
@@ -71,7 +71,9 @@ class Returns:
         the run's end (so its last slices are undervalued)."""
         q = [0.0] * (len(rewards) + self.n)
         for t in range(len(rewards) - 1, -1, -1):
-            rs = rewards[t : t + self.n]
-            part = self.scale * sum(self.gamma**j * r for j, r in enumerate(rs))
-            q[t] = part + self.discount * q[t + self.n]
+            q[t] = self._part(rewards[t : t + self.n]) + self.discount * q[t + self.n]
         return q[: len(rewards)]
+
+    def _part(self, rewards: Sequence[float]) -> float:
+        """The rewards' part of a target: c (r_t + γ r_(t+1) + ...)."""
+        return self.scale * sum(self.gamma**j * r for j, r in enumerate(rewards))
