@@ -8,7 +8,7 @@ SIGTERM that arrives during that import ends the process quietly with exit code 
 arrives while it spins does (``freegait_msgs.node_main.stop_on_signal``).
 
 What no Python code can cover: the interpreter's own start-up and the lookup of the entry point
-by the console script that setuptools generates (about 0.1 s here). A SIGINT there ends the
+by the console script that setuptools generates (a small part of a start). A SIGINT there ends the
 process with a KeyboardInterrupt traceback and SIGTERM ends it by the signal's default action
 (exit code -15), as with any Python program.
 """
