@@ -50,6 +50,7 @@ from freegait_learner.partial_rules import (
     PartialRuleLearner,
     confidence,
     features,
+    lifted_mask,
     winners,
 )
 from freegait_msgs.robot import TRIPODS as TRIPOD_LEGS
@@ -118,7 +119,7 @@ def feature_tripod(situation: int) -> int:
     lifted bits. If a leg of {1, 4, 5} is in the air, lift {2, 3, 6}, else lift {1, 4, 5}; the
     lifted legs come down, as every action of the learner with ``descend`` has them (after a
     step out of phase, a leg of the triple to lift can still be in the air: it comes down)."""
-    lifted = sum(1 << leg for leg in range(6) if situation >> (2 * leg) & 1)
+    lifted = lifted_mask(situation)
     up = (TRIPODS[1] if lifted & TRIPODS[0] else TRIPODS[0]) & ~lifted
     return int(np.flatnonzero(ACTIONS == up)[0])
 

@@ -230,8 +230,12 @@ def valid(situation: int, params: PartialRuleParams) -> np.ndarray:
     up (every lifted leg descends)."""
     if not params.descend:
         return np.ones(len(ACTIONS), dtype=bool)
-    lifted = sum(1 << leg for leg in range(6) if situation >> (2 * leg) & 1)
-    return (ACTIONS & lifted) == 0
+    return (ACTIONS & lifted_mask(situation)) == 0
+
+
+def lifted_mask(situation: int) -> int:
+    """The legs in the air in ``situation``, as an up mask (bit ``leg-1``)."""
+    return sum(1 << leg for leg in range(6) if situation >> (2 * leg) & 1)
 
 
 def ranked(rules: RuleSet, situation: int, params: PartialRuleParams, depth: int) -> np.ndarray:
