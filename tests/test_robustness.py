@@ -18,8 +18,10 @@ from geometry_msgs.msg import Twist, Vector3
 from rclpy.node import Node
 from rclpy.parameter import Parameter
 
+from freegait_gait.node import DIAGNOSTIC_NAME as GAIT_DIAGNOSTICS
 from freegait_gait.node import GaitNode
 from freegait_learner import rulefile
+from freegait_learner.node import DIAGNOSTIC_NAME as LEARNER_DIAGNOSTICS
 from freegait_learner.node import LearnerNode
 from freegait_msgs.contract import (
     CMD_VEL,
@@ -141,6 +143,15 @@ class Fuzzer(Node):
         return self._rule_set(snapshot=True)
 
 
+def dropped(watch: Driver, node: str, topic: str | None = None) -> int:
+    """How many inputs the node whose diagnostics are named ``node`` says it dropped, on
+    ``topic`` or on any topic."""
+    status = watch.diagnostics.get(node)
+    counts = {} if status is None else {kv.key: kv.value for kv in status.values}
+    keys = [f"dropped {topic}"] if topic else [k for k in counts if k.startswith("dropped ")]
+    return sum(int(counts.get(k, 0)) for k in keys)
+
+
 class Watch(Driver):
     """The test's view of the robot: only what the robot itself published (not the fuzz)."""
 
@@ -182,6 +193,15 @@ def test_fuzzing_every_input_of_the_learning_graph_crashes_nothing(graph, tmp_pa
         assert not any(r.held for r in later) and sum(r.advance for r in later) > 0.2
         nodes = processes_with(f"--params-file {layer}", exclude=launcher.pid)
         assert len(nodes) == 3  # sim, gait and learner, all alive
+        # the gait refused malformed rule sets and the learner malformed inputs, and each counts
+        # them in its diagnostics (the log's warnings are throttled across a node's topics)
+        graph.spin_until(
+            lambda: (
+                dropped(watch, GAIT_DIAGNOSTICS, RULES) > 0
+                and dropped(watch, LEARNER_DIAGNOSTICS) > 0
+            ),
+            timeout=30,
+        )
     finally:
         code, out = stop(launcher)
     assert code == 0, out
@@ -191,7 +211,7 @@ def test_fuzzing_every_input_of_the_learning_graph_crashes_nothing(graph, tmp_pa
     assert all(is_stable(r.executed) for r in watch.rewards.values())
     assert watch.counters["wrong_slice"] > 0 and watch.counters["bad_cmd_vel"] > 0
     assert watch.counters[f"dropped {STEP_COMMAND}"] > 0  # the oversized strategy names
-    assert "dropped a message on freegait/rules" in out and "dropped a message on" in out
+    assert "dropped a message on" in out
 
 
 def test_a_killed_learner_is_respawned_and_resumes_from_its_file(graph, tmp_path):
