@@ -21,7 +21,15 @@ quarter of the run (mean ± sd over seeds):
   the greedy action departs from the tripod's, how many departures lift a part of the tripod's
   legs, and how much more the rules value the departure than the tripod's action; along the
   tripod's own run, the value the rules give its action against what it gets there (the
-  learner's own target's recursion over the rewards that followed, ``Returns.of_run``).
+  learner's own target's recursion over the rewards that followed, ``Returns.of_run``); what each
+  departure costs, by forking the robot (``Hexapod.copy``: no heading change in the fork) and
+  walking the departure, then the greedy gait, against the tripod's action, then the same gait,
+  for ``FORK_SLICES``; and online, how often the learner's greedy action is not the tripod's.
+
+``--greedy-from`` and ``--tripod-until`` change who acts in the learning run: greedily on the
+rules from that slice on (no exploration; it still learns), or the tripod of the features until
+that slice, the learner learning from its actions; the rows "before" and "after the switch" then
+give the advance over the ``SWITCH_WINDOW`` slices on either side.
 """
 
 from __future__ import annotations
@@ -51,9 +59,11 @@ from freegait_learner.partial_rules import (
     confidence,
     features,
     lifted_mask,
+    up_list,
     winners,
 )
 from freegait_msgs.robot import TRIPODS as TRIPOD_LEGS
+from freegait_sim.hexapod import Hexapod
 
 
 def _popcount(x: np.ndarray) -> np.ndarray:
@@ -86,6 +96,7 @@ class Watch:
         held = ACTIONS[action] & sum(1 << i for i in range(6) if state.lifted[i])
         self._set("held_up", k, bool(held))
         self._set("marginal", k, ccn(relations(state.rear_margin)) != 3)
+        self._set("departs", k, learner.greedy(situation) != feature_tripod(situation))
         if isinstance(learner, PartialRuleLearner):
             r, p = learner.rules, learner.params
             w = winners(r, situation, p)[action]
@@ -142,17 +153,27 @@ class FeatureTripod:
         return decision(action, rear_margin)
 
 
+FORK_SLICES = 21
+"""Slices a departure is followed for in a fork: its own and 20 more, the mean interval between
+heading changes of the scenario (a fork has none)."""
+
+
 class AgainstTripod:
-    """A learner's greedy gait (``learned.Greedy``) that records, at each slice where its action
-    is not ``feature_tripod``'s, whether it lifts a part of the tripod's legs and how much more
-    the learner values it (its value minus the tripod action's [m])."""
+    """A learner's greedy gait (``learned.Greedy``) on ``hexapod`` that records, at each slice
+    where its action is not ``feature_tripod``'s, whether it lifts a part of the tripod's legs,
+    how much more the learner values it (its value minus the tripod action's [m]) and what it
+    costs: the advance of a fork of the robot that takes the tripod's action, then the greedy
+    gait, minus that of one that takes the departure, then the same gait, over ``FORK_SLICES``
+    [m]."""
 
     name = "greedy"
 
-    def __init__(self, learner) -> None:
+    def __init__(self, learner, hexapod: Hexapod) -> None:
         self.learner = learner
+        self.hexapod = hexapod
         self.partial: list[bool] = []
         self.preferred_by: list[float] = []
+        self.cost: list[float] = []
 
     def decide(self, slice_: int, lifted, rear_margin) -> Decision:
         situation = features(lifted, rear_margin)
@@ -161,15 +182,56 @@ class AgainstTripod:
             values = self.learner.values(situation)
             self.partial.append(bool((ACTIONS[action] & ~ACTIONS[tripod]) == 0))
             self.preferred_by.append(float(values[action] - values[tripod]))
+            self.cost.append(self._fork(tripod) - self._fork(action))
         return decision(action, rear_margin)
+
+    def _fork(self, first: int) -> float:
+        """Advance of a copy of the robot that takes ``first``, then the greedy gait [m]."""
+        model = self.hexapod.copy()
+        state, total, *_ = model.step(up_list(ACTIONS[first]))
+        for _ in range(FORK_SLICES - 1):
+            action = self.learner.greedy(features(state.lifted, state.rear_margin))
+            state, reward, *_ = model.step(up_list(ACTIONS[action]))
+            total += reward
+        return total
+
+
+SWITCH_WINDOW = 2000
+"""Slices on either side of a change of who acts, for the rows "before" and "after"."""
+
+
+@dataclass(frozen=True)
+class Acting:
+    """Who chooses the executed actions of a learning run (``experiment.learn``'s
+    ``behaviour``): the tripod of the features before slice ``tripod_until``, the learner's
+    greedy action (no exploration) from slice ``greedy_from`` on, else the learner's own."""
+
+    greedy_from: int | None = None
+    tripod_until: int = 0
+
+    def __call__(self, k: int, learner, situation: int, rng: np.random.Generator) -> int:
+        if k < self.tripod_until:
+            return feature_tripod(situation)
+        if self.greedy_from is not None and k >= self.greedy_from:
+            return learner.greedy(situation)
+        return learner.act(situation, rng)
+
+    @property
+    def switch(self) -> int | None:
+        """The first slice of the last change of who acts (None: the learner acts throughout)."""
+        return self.greedy_from if self.greedy_from is not None else (self.tripod_until or None)
 
 
 def _diagnose(job) -> dict[str, float]:
-    agent, params, seed, slices, overrides = job
+    agent, params, seed, slices, overrides, acting = job
     watch = Watch(slices)
-    learner = learn(agent, params, seed, slices, watch=watch, **overrides).learner
-    greedy = AgainstTripod(learner)
-    deployed = run(greedy, params, seed + UNSEEN, slices // 4).advance.mean()
+    behaviour = acting if acting.switch is not None else None
+    learner = learn(
+        agent, params, seed, slices, watch=watch, behaviour=behaviour, **overrides
+    ).learner
+    robot = Hexapod(params)
+    greedy = AgainstTripod(learner, robot)
+    deployed = run(greedy, params, seed + UNSEEN, slices // 4, hexapod=robot).advance.mean()
     along = FeatureTripod(learner)
     walked = run(along, params, seed + UNSEEN, slices // 4).advance
     tripod = walked.mean()
@@ -196,7 +258,14 @@ def _diagnose(job) -> dict[str, float]:
         "preferred_by": np.mean(greedy.preferred_by) if greedy.preferred_by else np.nan,
         "tripod_value": np.mean(along.values[:-200]),
         "tripod_return": np.mean(returns),
+        "cost": np.mean(greedy.cost) if greedy.cost else np.nan,
+        "worse": np.mean(np.array(greedy.cost) > 0) if greedy.cost else np.nan,
+        "online_departures": cols["departs"].mean(),
     }
+    if acting.switch is not None:
+        k, w = acting.switch, SWITCH_WINDOW
+        out["before"] = watch.columns["advance"][max(k - w, 0) : k].mean()
+        out["after"] = watch.columns["advance"][k : k + w].mean()
     if "order" in cols:
         out |= {
             name: np.nanmean(cols[name])  # missed: the last n_step - 1 slices are not learned
@@ -231,6 +300,11 @@ ROWS = [
     ("preferred_by", "value of the departure over the tripod's action [mm]", 1000, ".2f"),
     ("tripod_value", "value of the tripod's action along its own run [mm]", 1000, ".2f"),
     ("tripod_return", "what the tripod gets there (the learner's target) [mm]", 1000, ".2f"),
+    ("cost", f"a departure's cost over {FORK_SLICES} slices, forked [mm]", 1000, ".1f"),
+    ("worse", "departures that lose in the fork", 100, ".0f%"),
+    ("online_departures", "online slices whose greedy action is not the tripod's", 100, ".2f%"),
+    ("before", f"{SWITCH_WINDOW} slices before the switch [mm/slice]", 1000, ".2f"),
+    ("after", f"{SWITCH_WINDOW} slices after it [mm/slice]", 1000, ".2f"),
 ]
 
 
@@ -262,16 +336,30 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--agents", nargs="+", default=list(LEARNERS), choices=list(LEARNERS))
     parser.add_argument("--set", action="append", default=[], metavar="NAME=VALUE")
     parser.add_argument("--workspace-shape", choices=["ellipse", "disc"])
+    parser.add_argument(
+        "--greedy-from", type=int, metavar="SLICE", help="act greedily from this slice on"
+    )
+    parser.add_argument(
+        "--tripod-until",
+        type=int,
+        default=0,
+        metavar="SLICE",
+        help="the tripod of the features acts before this slice (then greedy, by default)",
+    )
     parser.add_argument("--jobs", type=int, default=2, help="processes")
     args = parser.parse_args(argv)
     try:
         overrides = dict(agent_override(text) for text in args.set)
     except ValueError as err:
         parser.error(str(err))
+    greedy_from = args.greedy_from
+    if greedy_from is None and args.tripod_until:
+        greedy_from = args.tripod_until
+    acting = Acting(greedy_from, args.tripod_until)
     params = scenario_params("headings", args.workspace_shape)
     seeds = range(args.first_seed, args.first_seed + args.seeds)
     jobs = [
-        (agent, params, seed, args.slices, agent_params(agent, overrides))
+        (agent, params, seed, args.slices, agent_params(agent, overrides), acting)
         for agent in args.agents
         for seed in seeds
     ]
@@ -283,7 +371,7 @@ def main(argv: list[str] | None = None) -> int:
     print(
         f"headings scenario, {params.workspace_shape} workspaces, seeds {seeds.start}-"
         f"{seeds.stop - 1}, {args.slices} slices, agents' defaults except: "
-        f"{', '.join(args.set) or 'none'}\n"
+        f"{', '.join(args.set) or 'none'}; acting: {acting}\n"
     )
     print("\n".join(table(results)))
     return 0

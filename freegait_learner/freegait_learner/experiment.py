@@ -122,10 +122,12 @@ def run(
     seed: int,
     slices: int,
     feet_offsets: np.ndarray | None = None,
+    hexapod: Hexapod | None = None,
 ) -> Trace:
     """Walk ``slices`` slices with ``strategy`` (a name of ``STRATEGIES``, or a strategy object)
-    from ``reset(seed)``."""
-    hexapod = Hexapod(params)
+    from ``reset(seed)``, on ``hexapod`` if given (a strategy that forks the robot holds it too),
+    else on a new robot of ``params``."""
+    hexapod = hexapod or Hexapod(params)
     options = None if feet_offsets is None else {"feet_offsets": feet_offsets}
     state, _ = hexapod.reset(seed=seed, options=options)
     decider = strategy
@@ -203,6 +205,7 @@ def learn(
     feet_offsets: np.ndarray | None = None,
     episode: int = 0,
     watch=None,
+    behaviour=None,
     **agent_params,
 ) -> LearningRun:
     """Learn online from scratch for ``slices`` slices.
@@ -213,7 +216,10 @@ def learn(
     (``reset(seed)``, ``feet_offsets``) every ``episode`` slices; the learner keeps its rules.
     ``watch`` (the diagnosis) is told each slice: ``watch.acted(k, learner, state, situation,
     action, reward, info)`` once the slice ran, before the learner learns from it, and
-    ``watch.learned(k, learner)`` after. ``agent_params`` override the agent's defaults."""
+    ``watch.learned(k, learner)`` after. ``behaviour(k, learner, situation, rng)``, if given,
+    chooses each executed action instead of the learner's ``act`` (the learner observes it and
+    learns from it as its own: a teacher, or greedy acting). ``agent_params`` override the
+    agent's defaults."""
     hexapod = Hexapod(params)
     options = None if feet_offsets is None else {"feet_offsets": feet_offsets}
     learner_cls, params_cls = LEARNERS[agent]
@@ -226,7 +232,11 @@ def learn(
             learner.cut()  # an episode's rewards do not follow from the last one's actions
             state, _ = hexapod.reset(seed=seed, options=options)
             situation = features(state.lifted, state.rear_margin)
-        action = learner.act(situation, act_rng)
+        if behaviour is None:
+            action = learner.act(situation, act_rng)
+        else:
+            action = behaviour(k, learner, situation, act_rng)
+            learner.observe(situation, action)
         actions[k] = ACTIONS[action]
         before = state
         state, rewards[k], _, _, info = hexapod.step(up_list(ACTIONS[action]))

@@ -59,6 +59,10 @@ class QLearner:
         self._last = (situation, action)
         return action
 
+    def observe(self, situation: int, action: int) -> None:
+        """Record the situation and the action executed (when another component chose it)."""
+        self._last = (situation, action)
+
     def values(self, situation: int) -> np.ndarray:
         """shape (18,): each action's Q in ``situation``."""
         return self.q[situation]

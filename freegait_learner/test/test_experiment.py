@@ -222,12 +222,16 @@ def test_the_tripod_is_a_policy_of_the_12_features_and_departures_from_it_are_co
         def values(self, situation):
             return np.where(np.arange(len(ACTIONS)) == self.action, 0.03, 0.01)
 
-    against = AgainstTripod(LiftsFourAndFive())
-    run(against, params, 0, 50)
+    robot = Hexapod(params)
+    against = AgainstTripod(LiftsFourAndFive(), robot)
+    walked = run(against, params, 0, 50, hexapod=robot)
     # slice 0, every leg down: the tripod lifts 1, 4, 5, of which 4, 5 are a part; from then
     # on 4 and 5 are in the air, the tripod lifts 2, 3, 6, and 4, 5 are no part of it
     assert against.partial == [True] + [False] * 49
     assert against.preferred_by == pytest.approx([0.02] * 50)
+    # each departure was tried on forks of the robot, which left the robot as it was
+    assert np.array_equal(walked.advance, run(Greedy(LiftsFourAndFive()), params, 0, 50).advance)
+    assert len(against.cost) == 50 and np.mean(against.cost) > 0
 
 
 def test_the_baselines_environment_is_the_sim_and_its_reward():
@@ -252,3 +256,14 @@ def test_the_baselines_environment_is_the_sim_and_its_reward():
         assert reward == pytest.approx(advance * 100) and not (terminated or truncated)
     masks = GaitEnv("full", seed=0, masked=True).action_masks()
     assert masks.sum() == 18 and set(np.flatnonzero(masks)) == set(STABLE_UP_MASKS)
+
+
+def test_a_teacher_acts_while_the_learner_learns_then_the_learner_acts_greedily():
+    from freegait_learner.diagnose import Acting
+
+    params, acting = SCENARIOS["headings"], Acting(greedy_from=200, tripod_until=200)
+    taught = learn("partial_rules", params, 0, 300, behaviour=acting, mu=60)
+    # the first 200 slices are the tripod's, slice for slice (on flat ground the parity tripod)
+    assert np.array_equal(taught.rewards[:200], run("tripod", params, 0, 200).advance)
+    assert taught.learner.rules.updates[0] == 300  # it learned from every slice
+    assert acting(250, taught.learner, 0, None) == taught.learner.greedy(0)  # no rng drawn
