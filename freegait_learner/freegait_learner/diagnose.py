@@ -266,6 +266,8 @@ def _diagnose(job) -> dict[str, float]:
         k, w = acting.switch, SWITCH_WINDOW
         out["before"] = watch.columns["advance"][max(k - w, 0) : k].mean()
         out["after"] = watch.columns["advance"][k : k + w].mean()
+        out["departs_before"] = watch.columns["departs"][max(k - w, 0) : k].mean()
+        out["departs_after"] = watch.columns["departs"][k : k + w].mean()
     if "order" in cols:
         out |= {
             name: np.nanmean(cols[name])  # missed: the last n_step - 1 slices are not learned
@@ -305,6 +307,8 @@ ROWS = [
     ("online_departures", "online slices whose greedy action is not the tripod's", 100, ".2f%"),
     ("before", f"{SWITCH_WINDOW} slices before the switch [mm/slice]", 1000, ".2f"),
     ("after", f"{SWITCH_WINDOW} slices after it [mm/slice]", 1000, ".2f"),
+    ("departs_before", "greedy action not the tripod's, before the switch", 100, ".1f%"),
+    ("departs_after", "greedy action not the tripod's, after it", 100, ".1f%"),
 ]
 
 
