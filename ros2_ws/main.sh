@@ -7,10 +7,12 @@
 #      the disc model, written to out/compare.md;
 #   3. the step sequence diagram of Fig. 2 (step_diagram): basic, ccn and the partial rules learned
 #      from the same posture, run without learning, written to out/step_diagram.png;
-#   4. the learners' curves against basic and ccn (learning_curve), out/learning_curve.png;
+#   4. Fig. 1: the partial rules learning online from scratch at the README's budget (20000
+#      slices, 10 seeds) against basic, ccn, the tripod and the lookahead (learning_curve),
+#      out/learning_curve.png, with the rules learned on seed 0 saved to out/rules.json;
 #   5. the learning graph (sim, gait acting with the learned rules, learner: separate processes,
-#      lockstep) learning from scratch on the paper's scenario, recorded to a rosbag2 bag, out/bag,
-#      and read back (bag_summary; bag_plot draws it to out/bag.png).
+#      lockstep) on the paper's scenario, starting from those rules and learning on, recorded to a
+#      rosbag2 bag, out/bag, and read back (bag_summary; bag_plot draws it to out/bag.png).
 # SLICES (default 40) sets the length of run 1, ROS_DOMAIN_ID its DDS domain.
 set -euo pipefail
 ws="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
@@ -41,15 +43,23 @@ echo "== 2. basic, ccn, tripod and the lookahead reference on the paper's scenar
 echo "== 3. step sequence diagram from the posture of Fig. 2, hand-coded and learned"
 "$ws/run" freegait_learner step_diagram --strategies basic ccn learned --out "$out/step_diagram.png"
 
-echo "== 4. learning online from scratch (out/learning_curve.png)"
-"$ws/run" freegait_learner learning_curve --lookahead-slices 300 --out "$out/learning_curve.png" \
+echo "== 4. Fig. 1: learning online from scratch, 20000 slices (out/learning_curve.png)"
+"$ws/run" freegait_learner learning_curve --slices 20000 --window 2000 --agents partial_rules \
+  --lookahead-slices 300 --out "$out/learning_curve.png" --save-rules "$out/rules.json" \
   | tee "$out/learning.md"
 
-echo "== 5. the learning graph over DDS on the paper's scenario, recorded (out/bag)"
+echo "== 5. the learning graph over DDS from the rules of step 4, recorded (out/bag)"
 rm -rf "$out/bag"
 share="$ws/install/freegait_gait/share/freegait_gait"
+cat > "$out/from_rules.yaml" <<EOF
+# The learner resumes from the rules learning_curve learned on seed 0 (and does not save them).
+/**/freegait_learner:
+  ros__parameters:
+    rules_file: $out/rules.json
+    save_every: 0
+EOF
 "$ws/run" freegait_gait launch_graph --graph "$share/config/graph_learning.yaml" \
-  --params "$share/config/experiment.yaml" &
+  --params "$share/config/experiment.yaml" --params "$out/from_rules.yaml" &
 graph=$!
 trap 'kill -TERM "$graph" 2>/dev/null || true; wait "$graph" || true' EXIT
 "$ws/run" freegait_gait record --output "$out/bag" --slices "${BAG_SLICES:-1000}"
