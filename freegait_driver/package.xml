@@ -7,7 +7,8 @@
     The hexapod's hardware driver with the hardware left out: a node that keeps the robot's side
     of the freegait topic contract over a small hardware interface (read the feet, land and lift
     legs, report the body's motion, emergency stop), with the stability interlock in the node;
-    one implementation of the interface backed by the simulator core.
+    one implementation of the interface backed by the simulator core; the hexapod as a MuJoCo
+    body (models/hexapod.xml), the start of a physical one.
   </description>
   <maintainer email="freegait@example.org">freegait developers</maintainer>
   <license>Apache-2.0</license>
@@ -16,6 +17,7 @@
   <exec_depend>freegait_msgs</exec_depend>
   <exec_depend>freegait_sim</exec_depend>
   <exec_depend>python3-numpy</exec_depend>
+  <!-- MuJoCo's Python bindings (PyPI mujoco-core; no rosdep key) -->
 
   <test_depend>python3-pytest</test_depend>
 

@@ -1,0 +1,131 @@
+"""The hexapod as a MuJoCo body (``models/hexapod.xml``, issue 18): its legs' kinematics, read
+from the model, and what a physical implementation of the hardware interface measures on it.
+Pure Python + numpy + ``mujoco`` (the ``mujoco-core`` wheel: no rendering).
+
+Feet are foot-sphere centres in the body frame (``base_link``, REP 103) [m], shape (6, 3), index
+= leg - 1; joint angles are (coxa, femur, tibia) per leg [rad], shape (6, 3).
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import mujoco
+import numpy as np
+from ament_index_python.packages import get_package_share_directory
+
+LEGS = range(1, 7)
+STAND_HEIGHT = 0.06
+"""Height of the body centre above the floor when standing [m] (the model's start pose)."""
+
+
+def model_path() -> Path:
+    """The installed MJCF file of the body."""
+    return Path(get_package_share_directory("freegait_driver")) / "models" / "hexapod.xml"
+
+
+class Body:
+    """The model and its state, with each leg's mounting and link lengths read from the model.
+
+    Attributes:
+        hips: shape (6, 3), each coxa joint in the body frame [m].
+        mount_yaw: shape (6,), the direction each leg points in at coxa angle 0 [rad].
+        coxa, femur, tibia: link lengths [m] (the same for every leg; checked on load).
+        foot_radius: radius of the foot spheres [m].
+    """
+
+    def __init__(self, path: Path | None = None) -> None:
+        self.model = mujoco.MjModel.from_xml_path(str(path or model_path()))
+        self.data = mujoco.MjData(self.model)
+        m = self.model
+        body = [mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_BODY, f"leg{g}_{part}")
+                for g in LEGS for part in ("coxa", "femur", "tibia")]  # fmt: skip
+        coxa, femur, tibia = (np.array(body[k::3]) for k in range(3))
+        self.hips = m.body_pos[coxa].copy()
+        w, z = m.body_quat[coxa, 0], m.body_quat[coxa, 3]
+        self.mount_yaw = 2.0 * np.arctan2(z, w)  # the coxa frames are turned about z only
+        self.sites = np.array([mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_SITE, f"leg{g}_foot")
+                               for g in LEGS])  # fmt: skip
+        self.feet_geoms = np.array([mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_GEOM, f"leg{g}_foot")
+                                    for g in LEGS])  # fmt: skip
+        lengths = np.stack([m.body_pos[femur, 0], m.body_pos[tibia, 0], m.site_pos[self.sites, 0]])
+        if not np.allclose(lengths, lengths[:, :1]):
+            raise ValueError(f"{path}: the legs' links differ in length: {lengths}")
+        self.coxa, self.femur, self.tibia = (float(v) for v in lengths[:, 0])
+        self.foot_radius = float(m.geom_size[self.feet_geoms[0], 0])
+        self.base = mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_BODY, "base_link")
+        self.body_geom = mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_GEOM, "body")
+        joints = [mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_JOINT, f"leg{g}_{part}")
+                  for g in LEGS for part in ("coxa", "femur", "tibia")]  # fmt: skip
+        self.qpos = m.jnt_qposadr[joints]
+        self.ranges = m.jnt_range[joints].reshape(6, 3, 2)
+
+    def inverse_kinematics(self, feet: np.ndarray) -> np.ndarray:
+        """shape (6, 3): the joint angles that put each foot at ``feet`` (body frame), the knee
+        above the line from the femur joint to the foot. ValueError for a foot out of reach or
+        beyond a joint's range."""
+        rel = np.asarray(feet, dtype=np.float64) - self.hips
+        coxa = np.arctan2(rel[:, 1], rel[:, 0]) - self.mount_yaw
+        coxa = (coxa + np.pi) % (2.0 * np.pi) - np.pi
+        reach = np.hypot(rel[:, 0], rel[:, 1]) - self.coxa  # along the leg, from the femur joint
+        down = -rel[:, 2]
+        a, b = self.femur, self.tibia
+        cos_knee = (reach**2 + down**2 - a * a - b * b) / (2.0 * a * b)
+        far = np.flatnonzero(np.abs(cos_knee) > 1.0)
+        if far.size:
+            raise ValueError(f"feet out of reach: legs {[int(leg) + 1 for leg in far]}")
+        knee = np.arccos(cos_knee)
+        femur = np.arctan2(down, reach) - np.arctan2(b * np.sin(knee), a + b * np.cos(knee))
+        angles = np.stack([coxa, femur, knee], axis=1)
+        outside = (angles < self.ranges[..., 0]) | (angles > self.ranges[..., 1])
+        if outside.any():
+            legs = sorted({int(leg) + 1 for leg in np.flatnonzero(outside.any(axis=1))})
+            raise ValueError(f"joint range exceeded: legs {legs}")
+        return angles
+
+    def stand(self, feet: np.ndarray, height: float = STAND_HEIGHT) -> None:
+        """Put the body level at ``height`` above the floor, the joints at the angles that place
+        the feet at ``feet`` (body frame), at rest, with the actuators told to hold them."""
+        angles = self.inverse_kinematics(feet)
+        mujoco.mj_resetData(self.model, self.data)
+        self.data.qpos[:3] = (0.0, 0.0, height)
+        self.data.qpos[3:7] = (1.0, 0.0, 0.0, 0.0)
+        self.data.qpos[self.qpos] = angles.ravel()
+        self.data.ctrl[:] = angles.ravel()
+        mujoco.mj_forward(self.model, self.data)
+
+    def feet(self) -> np.ndarray:
+        """shape (6, 3): the foot centres in the body frame, from the present pose."""
+        d = self.data
+        world = d.site_xpos[self.sites] - d.xpos[self.base]
+        return world @ d.xmat[self.base].reshape(3, 3)
+
+    def contact_forces(self) -> np.ndarray:
+        """shape (6,): the normal force of the floor on each foot [N]."""
+        forces = np.zeros(6)
+        wrench = np.zeros(6)
+        for k in range(self.data.ncon):
+            contact = self.data.contact[k]
+            for leg, geom in enumerate(self.feet_geoms):
+                if geom in (contact.geom1, contact.geom2):
+                    mujoco.mj_contactForce(self.model, self.data, k, wrench)
+                    forces[leg] += wrench[0]
+        return forces
+
+    def body_on_floor(self) -> bool:
+        """The body itself touches the floor (a fall)."""
+        contacts = self.data.contact[: self.data.ncon]
+        return any(self.body_geom in (c.geom1, c.geom2) for c in contacts)
+
+    def tilt(self) -> float:
+        """The angle between the body's z axis and the vertical [rad]."""
+        return float(np.arccos(np.clip(self.data.xmat[self.base][8], -1.0, 1.0)))
+
+    def height(self) -> float:
+        """Height of the body centre above the floor [m]."""
+        return float(self.data.xpos[self.base][2])
+
+    def step(self, seconds: float) -> None:
+        """Simulate ``seconds`` with the actuators' present targets."""
+        for _ in range(round(seconds / self.model.opt.timestep)):
+            mujoco.mj_step(self.model, self.data)

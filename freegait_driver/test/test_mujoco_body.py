@@ -1,0 +1,83 @@
+"""The MuJoCo body (issue 18, its first part): the model agrees with the kinematic sim's geometry,
+its legs' inverse kinematics is exact, and it stands on six legs and on either tripod."""
+
+import math
+
+import numpy as np
+import pytest
+
+from freegait_driver.mujoco_body import STAND_HEIGHT, Body
+from freegait_msgs.robot import TRIPODS
+from freegait_sim.hexapod import HexapodParams
+
+PARAMS = HexapodParams()
+NOMINAL = PARAMS.nominal_points()
+
+
+@pytest.fixture(scope="module")
+def body() -> Body:
+    return Body()
+
+
+def on_floor(body: Body, xy: np.ndarray) -> np.ndarray:
+    """Feet at ``xy`` (body frame), their spheres resting on the floor under a standing body."""
+    return np.column_stack([xy, np.full(len(xy), -STAND_HEIGHT + body.foot_radius)])
+
+
+def test_each_leg_is_mounted_on_the_line_to_its_nominal_foot(body):
+    # the hip lies between the body centre and the nominal point, and the leg points at it
+    u = NOMINAL / np.linalg.norm(NOMINAL, axis=1, keepdims=True)
+    assert np.allclose(np.column_stack([np.cos(body.mount_yaw), np.sin(body.mount_yaw)]), u)
+    along = np.einsum("ij,ij->i", NOMINAL - body.hips[:, :2], u)
+    assert np.allclose(body.hips[:, :2] + along[:, None] * u, NOMINAL, atol=1e-6)
+    assert np.all(along > body.coxa)
+    # left and right legs are mirror images
+    assert np.allclose(body.hips[1::2] * [1, -1, 1], body.hips[::2])
+
+
+def test_inverse_kinematics_reaches_every_point_of_every_workspace_exactly(body):
+    rng = np.random.default_rng(0)
+    workspaces = PARAMS.workspaces()
+    points = [np.zeros((6, 2))] + [workspaces.sample(rng) for _ in range(50)]
+    # and the workspaces' boundaries, in 16 directions
+    for angle in np.linspace(0.0, 2.0 * math.pi, 16, endpoint=False):
+        w = np.tile([math.cos(angle), math.sin(angle)], (6, 1))
+        points.append(workspaces.boundary(w))
+    for offsets in points:
+        feet = on_floor(body, NOMINAL + offsets)
+        body.stand(feet)  # the pose of the joint angles the inverse kinematics gave
+        assert np.abs(body.feet() - feet).max() < 1e-9
+
+
+def test_a_foot_out_of_reach_is_refused(body):
+    feet = on_floor(body, NOMINAL)
+    feet[2, :2] = body.hips[2, :2] + [0.0, 0.2]  # 0.2 m from the middle left hip
+    with pytest.raises(ValueError, match=r"out of reach: legs \[3\]"):
+        body.inverse_kinematics(feet)
+
+
+def test_it_stands_on_six_legs_and_carries_its_weight_on_them(body):
+    body.stand(on_floor(body, NOMINAL))
+    body.step(1.0)
+    weight = body.model.body_mass.sum() * 9.81
+    forces = body.contact_forces()
+    assert np.all(forces > 0.1 * weight / 6) and forces.sum() == pytest.approx(weight, rel=0.01)
+    assert abs(body.height() - STAND_HEIGHT) < 0.002 and body.tilt() < math.radians(0.5)
+    assert not body.body_on_floor()
+    assert np.abs(body.feet()[:, :2] - NOMINAL).max() < 0.001  # it stands where it was put
+
+
+@pytest.mark.parametrize("tripod", TRIPODS)
+def test_it_stands_on_either_tripod_with_the_other_legs_lifted(body, tripod):
+    feet = on_floor(body, NOMINAL)
+    lifted = [leg - 1 for leg in range(1, 7) if leg not in tripod]
+    body.stand(feet)
+    body.step(0.2)
+    feet[lifted, 2] += 0.02  # the other three feet 2 cm up
+    body.data.ctrl[:] = body.inverse_kinematics(feet).ravel()
+    body.step(1.0)
+    forces = body.contact_forces()
+    assert np.all(forces[lifted] == 0.0)
+    weight = body.model.body_mass.sum() * 9.81
+    assert forces.sum() == pytest.approx(weight, rel=0.01)
+    assert body.tilt() < math.radians(2.0) and not body.body_on_floor()
