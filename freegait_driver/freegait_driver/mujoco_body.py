@@ -8,6 +8,8 @@ Feet are foot-sphere centres in the body frame (``base_link``, REP 103) [m], sha
 
 from __future__ import annotations
 
+import itertools
+import math
 from pathlib import Path
 
 import mujoco
@@ -111,6 +113,24 @@ class Body:
                     mujoco.mj_contactForce(self.model, self.data, k, wrench)
                     forces[leg] += wrench[0]
         return forces
+
+    def stability_margin(self, contact: np.ndarray) -> float:
+        """The static stability margin [m]: how far the ground projection of the centre of mass
+        lies inside the support polygon of the feet in ``contact`` (shape (6,), bool), the
+        distance to its nearest edge; negative outside it, -inf on fewer than three feet."""
+        feet = self.data.site_xpos[self.sites][np.asarray(contact, dtype=bool), :2]
+        com = self.data.subtree_com[self.base][:2]
+        if len(feet) < 3:
+            return -math.inf
+        inside = math.inf
+        for i, j in itertools.combinations(range(len(feet)), 2):
+            edge = feet[j] - feet[i]
+            normal = np.array([-edge[1], edge[0]]) / np.linalg.norm(edge)
+            side = (feet - feet[i]) @ normal
+            if np.all(side >= -1e-12) or np.all(side <= 1e-12):  # an edge of the hull
+                inward = 1.0 if np.all(side >= -1e-12) else -1.0
+                inside = min(inside, inward * float((com - feet[i]) @ normal))
+        return inside
 
     def body_on_floor(self) -> bool:
         """The body itself touches the floor (a fall)."""

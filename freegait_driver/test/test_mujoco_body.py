@@ -12,6 +12,8 @@ from freegait_sim.hexapod import HexapodParams
 
 PARAMS = HexapodParams()
 NOMINAL = PARAMS.nominal_points()
+TRIANGLE_EDGE = 0.1 * 0.08 / math.hypot(0.1, 0.16)
+"""Distance from the body centre to the line through feet 2 (0.1, -0.08) and 3 (0, 0.08) [m]."""
 
 
 @pytest.fixture(scope="module")
@@ -81,3 +83,18 @@ def test_it_stands_on_either_tripod_with_the_other_legs_lifted(body, tripod):
     weight = body.model.body_mass.sum() * 9.81
     assert forces.sum() == pytest.approx(weight, rel=0.01)
     assert body.tilt() < math.radians(2.0) and not body.body_on_floor()
+    # the centre of mass, over the body centre, is inside the tripod's triangle by the distance
+    # from the centre to the line through a front foot and the opposite middle one (less what
+    # the stance sagged and tilted)
+    assert body.stability_margin(forces > 0) == pytest.approx(TRIANGLE_EDGE, abs=0.002)
+
+
+def test_the_stability_margin_on_six_legs_and_on_too_few(body):
+    body.stand(on_floor(body, NOMINAL))
+    six = np.ones(6, dtype=bool)
+    assert body.stability_margin(six) == pytest.approx(0.08)  # the sides of the hexagon
+    two = np.array([True, True, False, False, False, False])
+    assert body.stability_margin(two) == -math.inf
+    # on feet 1, 2 and 3 alone the centre is behind the line through feet 2 and 3: outside
+    front = np.array([True, True, True, False, False, False])
+    assert body.stability_margin(front) == pytest.approx(-TRIANGLE_EDGE)
