@@ -2,8 +2,9 @@
 
 The driver node (``freegait_driver.node``) keeps the whole topic contract on top of it: slices,
 leg states and rear margins, the stability interlock, rewards, odometry and tf, lockstep and
-realtime, cmd_vel, diagnostics. An implementation only moves the legs and measures. One slice, as
-the driver runs it (the README's "Writing the hardware implementation" gives units and timing):
+realtime, cmd_vel, diagnostics. An implementation only moves the legs and measures. One slice,
+as the driver runs it (docs/hardware.md, "Writing the hardware implementation", gives units and
+timing):
 
 1. ``read()`` at the start of the slice (the leg states the gait answers were read so);
 2. ``land(legs)``: the lifted legs the command puts down touch down now, each at the point its

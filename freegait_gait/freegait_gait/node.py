@@ -57,7 +57,7 @@ WAIT_WARNING = 3.0
 
 
 class GaitNode(Node):
-    """Hand-coded gait. See the README for topics and parameters."""
+    """Hand-coded gait. See docs/nodes.md for topics and parameters."""
 
     def __init__(self, **kwargs) -> None:
         super().__init__("freegait_gait", **kwargs)

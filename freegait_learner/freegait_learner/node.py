@@ -209,7 +209,7 @@ class Stream:
 
 
 class LearnerNode(Node):
-    """Partial-rule learner. See the README for topics, services and parameters."""
+    """Partial-rule learner. See docs/learner.md for topics, services and parameters."""
 
     def __init__(self, **kwargs) -> None:
         super().__init__("freegait_learner", **kwargs)

@@ -30,7 +30,7 @@ ACTIONS = np.array(STABLE_UP_MASKS, dtype=np.int64)
 class PartialRuleParams:
     """Parameters of the learner; each ``doc`` says where the default comes from. The switches
     (``descend`` to ``create_on_miss``) are our changes to JAIR's algorithm, each on by default;
-    off, that part is JAIR's (README, "The learner, measured")."""
+    off, that part is JAIR's (docs/learner.md, "The learner, measured")."""
 
     gamma: float = param(
         0.5,

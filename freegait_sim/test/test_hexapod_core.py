@@ -246,9 +246,9 @@ def test_tripod_on_a_straight_flat_line_matches_the_hand_computation():
 
 @pytest.mark.parametrize("shape", SHAPES)
 def test_mean_foot_position_is_conserved_unless_a_cut_raises_it(shape):
-    """The balance mechanism's invariant (README, "The learner, measured"): on a straight flat
-    line the mean foot offset along the heading stays the same in a slice whose advance is not cut,
-    and only grows when it is cut, whatever is commanded."""
+    """The balance mechanism's invariant (docs/learner.md, "The learner, measured"): on a straight
+    flat line the mean foot offset along the heading stays the same in a slice whose advance is
+    not cut, and only grows when it is cut, whatever is commanded."""
     hexapod = Hexapod(HexapodParams(workspace_shape=shape, initial_posture="random"))
     state, _ = hexapod.reset(seed=11)
     rng = np.random.default_rng(12)

@@ -1,4 +1,4 @@
-"""config/sim.yaml and the README carry every parameter of the node, with the code's defaults."""
+"""config/sim.yaml and docs/nodes.md carry every parameter of the node, with the code's defaults."""
 
 import dataclasses
 from pathlib import Path
@@ -22,5 +22,5 @@ def test_yaml_has_every_parameter_with_its_default():
 
 
 @pytest.mark.parametrize("field", FIELDS, ids=lambda f: f.name)
-def test_readme_documents_every_parameter(field):
-    assert f"`{field.name}`" in (PKG.parent / "README.md").read_text()
+def test_the_node_reference_documents_every_parameter(field):
+    assert f"`{field.name}`" in (PKG.parent / "docs" / "nodes.md").read_text()
