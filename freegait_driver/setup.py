@@ -8,11 +8,11 @@ setup(
     name=package_name,
     version="0.1.0",
     packages=find_packages(exclude=["test"]),
+    package_data={package_name: ["models/*.xml"]},  # the MuJoCo body, next to its code
     data_files=[
         ("share/ament_index/resource_index/packages", ["resource/" + package_name]),
         ("share/" + package_name, ["package.xml"]),
         ("share/" + package_name + "/config", glob("config/*")),
-        ("share/" + package_name + "/models", glob("models/*")),
     ],
     install_requires=["setuptools"],
     zip_safe=True,

@@ -18,6 +18,7 @@ CORE_MODULES = [
     "freegait_learner.partial_rules",
     "freegait_learner.qlearning",
     "freegait_learner.rulefile",
+    "freegait_driver.mujoco_body",
 ]
 
 

@@ -10,20 +10,19 @@ from __future__ import annotations
 
 import itertools
 import math
+from importlib.resources import files
 from pathlib import Path
 
 import mujoco
 import numpy as np
-from ament_index_python.packages import get_package_share_directory
 
 LEGS = range(1, 7)
 STAND_HEIGHT = 0.06
 """Height of the body centre above the floor when standing [m] (the model's start pose)."""
 
 
-def model_path() -> Path:
-    """The installed MJCF file of the body."""
-    return Path(get_package_share_directory("freegait_driver")) / "models" / "hexapod.xml"
+MODEL = files("freegait_driver") / "models" / "hexapod.xml"
+"""The MJCF file of the body, installed with the package."""
 
 
 class Body:
@@ -37,19 +36,22 @@ class Body:
     """
 
     def __init__(self, path: Path | None = None) -> None:
-        self.model = mujoco.MjModel.from_xml_path(str(path or model_path()))
+        path = path or MODEL
+        self.model = mujoco.MjModel.from_xml_path(str(path))
         self.data = mujoco.MjData(self.model)
         m = self.model
-        body = [mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_BODY, f"leg{g}_{part}")
-                for g in LEGS for part in ("coxa", "femur", "tibia")]  # fmt: skip
-        coxa, femur, tibia = (np.array(body[k::3]) for k in range(3))
+
+        def ids(kind, names):
+            return np.array([mujoco.mj_name2id(m, kind, name) for name in names])
+
+        parts = [f"leg{g}_{part}" for g in LEGS for part in ("coxa", "femur", "tibia")]
+        coxa, femur, tibia = (ids(mujoco.mjtObj.mjOBJ_BODY, parts)[k::3] for k in range(3))
         self.hips = m.body_pos[coxa].copy()
         w, z = m.body_quat[coxa, 0], m.body_quat[coxa, 3]
         self.mount_yaw = 2.0 * np.arctan2(z, w)  # the coxa frames are turned about z only
-        self.sites = np.array([mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_SITE, f"leg{g}_foot")
-                               for g in LEGS])  # fmt: skip
-        self.feet_geoms = np.array([mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_GEOM, f"leg{g}_foot")
-                                    for g in LEGS])  # fmt: skip
+        feet = [f"leg{g}_foot" for g in LEGS]
+        self.sites = ids(mujoco.mjtObj.mjOBJ_SITE, feet)
+        self.feet_geoms = ids(mujoco.mjtObj.mjOBJ_GEOM, feet)
         lengths = np.stack([m.body_pos[femur, 0], m.body_pos[tibia, 0], m.site_pos[self.sites, 0]])
         if not np.allclose(lengths, lengths[:, :1]):
             raise ValueError(f"{path}: the legs' links differ in length: {lengths}")
@@ -57,8 +59,7 @@ class Body:
         self.foot_radius = float(m.geom_size[self.feet_geoms[0], 0])
         self.base = mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_BODY, "base_link")
         self.body_geom = mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_GEOM, "body")
-        joints = [mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_JOINT, f"leg{g}_{part}")
-                  for g in LEGS for part in ("coxa", "femur", "tibia")]  # fmt: skip
+        joints = ids(mujoco.mjtObj.mjOBJ_JOINT, parts)
         self.qpos = m.jnt_qposadr[joints]
         self.ranges = m.jnt_range[joints].reshape(6, 3, 2)
 
