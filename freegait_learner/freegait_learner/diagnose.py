@@ -47,11 +47,12 @@ from freegait_learner.experiment import (
     LEARNERS,
     agent_override,
     agent_params,
+    fork_advance,
     learn,
     run,
     scenario_params,
 )
-from freegait_learner.learned import decision
+from freegait_learner.learned import Greedy, decision
 from freegait_learner.learning_curve import UNSEEN
 from freegait_learner.partial_rules import (
     ACTIONS,
@@ -170,6 +171,7 @@ class AgainstTripod:
 
     def __init__(self, learner, hexapod: Hexapod) -> None:
         self.learner = learner
+        self.gait = Greedy(learner)  # what follows the first slice in a fork
         self.hexapod = hexapod
         self.partial: list[bool] = []
         self.preferred_by: list[float] = []
@@ -182,18 +184,12 @@ class AgainstTripod:
             values = self.learner.values(situation)
             self.partial.append(bool((ACTIONS[action] & ~ACTIONS[tripod]) == 0))
             self.preferred_by.append(float(values[action] - values[tripod]))
-            self.cost.append(self._fork(tripod) - self._fork(action))
+            tried = [
+                fork_advance(self.hexapod, up_list(ACTIONS[a]), self.gait, FORK_SLICES - 1)
+                for a in (tripod, action)
+            ]
+            self.cost.append(tried[0] - tried[1])
         return decision(action, rear_margin)
-
-    def _fork(self, first: int) -> float:
-        """Advance of a copy of the robot that takes ``first``, then the greedy gait [m]."""
-        model = self.hexapod.copy()
-        state, total, *_ = model.step(up_list(ACTIONS[first]))
-        for _ in range(FORK_SLICES - 1):
-            action = self.learner.greedy(features(state.lifted, state.rear_margin))
-            state, reward, *_ = model.step(up_list(ACTIONS[action]))
-            total += reward
-        return total
 
 
 SWITCH_WINDOW = 2000
@@ -225,10 +221,7 @@ class Acting:
 def _diagnose(job) -> dict[str, float]:
     agent, params, seed, slices, overrides, acting = job
     watch = Watch(slices)
-    behaviour = acting if acting.switch is not None else None
-    learner = learn(
-        agent, params, seed, slices, watch=watch, behaviour=behaviour, **overrides
-    ).learner
+    learner = learn(agent, params, seed, slices, watch=watch, behaviour=acting, **overrides).learner
     robot = Hexapod(params)
     greedy = AgainstTripod(learner, robot)
     deployed = run(greedy, params, seed + UNSEEN, slices // 4, hexapod=robot).advance.mean()
@@ -236,8 +229,9 @@ def _diagnose(job) -> dict[str, float]:
     walked = run(along, params, seed + UNSEEN, slices // 4).advance
     tripod = walked.mean()
     # what the rules give the tripod's action along its own run, against what it gets there
-    # (the learner's own target; the last 200 slices dropped: no run after them)
-    returns = learner.returns.of_run(walked)[:-200]
+    # (the learner's own target; the last slices dropped: no run after them)
+    tail = 200
+    returns = learner.returns.of_run(walked)[:-tail]
     last = slice(-(slices // 4), None)
     cols = {name: col[last] for name, col in watch.columns.items()}
     exploring = cols["exploring"].astype(bool)
@@ -256,7 +250,7 @@ def _diagnose(job) -> dict[str, float]:
         "departures": len(greedy.partial) / (slices // 4),
         "partial": np.mean(greedy.partial) if greedy.partial else np.nan,
         "preferred_by": np.mean(greedy.preferred_by) if greedy.preferred_by else np.nan,
-        "tripod_value": np.mean(along.values[:-200]),
+        "tripod_value": np.mean(along.values[:-tail]),
         "tripod_return": np.mean(returns),
         "cost": np.mean(greedy.cost) if greedy.cost else np.nan,
         "worse": np.mean(np.array(greedy.cost) > 0) if greedy.cost else np.nan,

@@ -96,20 +96,27 @@ class Lookahead:
         self.rollout = STRATEGIES[rollout]()
 
     def decide(self, slice_: int, lifted, rear_margin) -> Decision:
-        totals = []
-        for mask in ACTIONS:
-            model = self.hexapod.copy()
-            state, total, *_ = model.step(up_list(mask))
-            strategy = copy.deepcopy(self.rollout)
-            for _ in range(self.horizon):
-                up = strategy.decide(state.slice, state.lifted, state.rear_margin).up
-                state, reward, *_ = model.step(up)
-                total += reward
-            totals.append(total)
+        totals = [
+            fork_advance(self.hexapod, up_list(mask), copy.deepcopy(self.rollout), self.horizon)
+            for mask in ACTIONS
+        ]
         up = up_list(ACTIONS[int(np.argmax(totals))])
         # the rollout strategy follows the real robot, so that what it remembers is its own
         self.rollout.decide(slice_, lifted, rear_margin)
         return Decision(up=up, relations=relations(rear_margin), virtual="", allowed=up)
+
+
+def fork_advance(hexapod: Hexapod, up: list[bool], strategy, slices: int) -> float:
+    """Advance [m] of a copy of ``hexapod`` (``Hexapod.copy``: no heading changes) that executes
+    ``up``, then ``strategy`` for ``slices`` more slices; the robot itself does not move."""
+    model = hexapod.copy()
+    state, total, *_ = model.step(up)
+    for _ in range(slices):
+        state, reward, *_ = model.step(
+            strategy.decide(state.slice, state.lifted, state.rear_margin).up
+        )
+        total += reward
+    return total
 
 
 FULL_STATE = {"lookahead": Lookahead}
