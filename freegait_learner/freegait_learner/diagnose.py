@@ -63,7 +63,7 @@ from freegait_learner.partial_rules import (
     up_list,
     winners,
 )
-from freegait_msgs.robot import TRIPODS as TRIPOD_LEGS
+from freegait_msgs.robot import TRIPODS, up_mask
 from freegait_sim.hexapod import Hexapod
 
 
@@ -122,7 +122,7 @@ class Watch:
         self.ages += [k - self.born.pop(rule) for rule in learner.removed_ids if rule in self.born]
 
 
-TRIPODS = [sum(1 << (leg - 1) for leg in tripod) for tripod in TRIPOD_LEGS]
+TRIPOD_MASKS = [up_mask([leg in tripod for leg in range(1, 7)]) for tripod in TRIPODS]
 """Up masks of the two tripods, {1, 4, 5} and {2, 3, 6}."""
 
 
@@ -132,7 +132,8 @@ def feature_tripod(situation: int) -> int:
     lifted legs come down, as every action of the learner with ``descend`` has them (after a
     step out of phase, a leg of the triple to lift can still be in the air: it comes down)."""
     lifted = lifted_mask(situation)
-    up = (TRIPODS[1] if lifted & TRIPODS[0] else TRIPODS[0]) & ~lifted
+    first, second = TRIPOD_MASKS
+    up = (second if lifted & first else first) & ~lifted
     return int(np.flatnonzero(ACTIONS == up)[0])
 
 
