@@ -109,3 +109,28 @@ def rule_set(rules, **change) -> RuleSet:
 def test_rule_set(msg, reason):
     got = checks.rule_set(msg)
     assert got == reason if reason is None else reason in got
+
+
+def test_the_input_guard_warns_for_each_topic_and_counts_every_drop():
+    from freegait_msgs.node_main import InputGuard
+
+    class Recorder:  # stands in for a node: InputGuard only asks it for its logger
+        def __init__(self) -> None:
+            self.lines: list[str] = []
+
+        def get_logger(self):
+            return self
+
+        def warn(self, line: str) -> None:
+            self.lines.append(line)
+
+    node = Recorder()
+    guard = InputGuard(node)
+    for _ in range(50):  # a flood on one topic...
+        guard.drop("freegait/reward", "not finite")
+    guard.drop("freegait/rules", "ids not unique")  # ...does not silence another
+    assert guard.counts == {"dropped freegait/reward": 50, "dropped freegait/rules": 1}
+    assert node.lines == [
+        "dropped a message on freegait/reward: not finite (1 so far)",
+        "dropped a message on freegait/rules: ids not unique (1 so far)",
+    ]

@@ -193,8 +193,8 @@ def test_fuzzing_every_input_of_the_learning_graph_crashes_nothing(graph, tmp_pa
         assert not any(r.held for r in later) and sum(r.advance for r in later) > 0.2
         nodes = processes_with(f"--params-file {layer}", exclude=launcher.pid)
         assert len(nodes) == 3  # sim, gait and learner, all alive
-        # the gait refused malformed rule sets and the learner malformed inputs, and each counts
-        # them in its diagnostics (the log's warnings are throttled across a node's topics)
+        # the gait refused malformed rule sets and the learner malformed inputs: each counts them
+        # in its diagnostics (its log warns once a second per topic, so the counts are the record)
         graph.spin_until(
             lambda: (
                 dropped(watch, GAIT_DIAGNOSTICS, RULES) > 0

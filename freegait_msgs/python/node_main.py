@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import contextlib
 import dataclasses
+import time
 from collections.abc import Callable, Iterator
 
 import rclpy
@@ -51,21 +52,28 @@ def diagnostics(node: Node, name: str, values: dict, problems: list[str]) -> Dia
 
 
 class InputGuard:
-    """A node's unusable inputs: each dropped with a throttled warning and counted by topic, never
-    an exception (the reasons come from ``freegait_msgs.checks`` or from the node's own slice
-    bookkeeping). ``counts`` go into the node's diagnostics."""
+    """A node's unusable inputs: each dropped with a warning, at most one a second for each topic,
+    and counted by topic, never an exception (the reasons come from ``freegait_msgs.checks`` or
+    from the node's own slice bookkeeping). ``counts`` go into the node's diagnostics.
+
+    The throttle is per topic, not rclpy's ``throttle_duration_sec``: that one is kept per call
+    site, so a flood on one topic would silence the warnings of every other."""
+
+    WARN_EVERY = 1.0
+    """At most one warning per topic in this time [s]."""
 
     def __init__(self, node: Node) -> None:
         self.logger = node.get_logger()
         self.counts: dict[str, int] = {}
+        self._warned: dict[str, float] = {}  # topic -> when its last warning went out
 
     def drop(self, topic: str, reason: str) -> None:
         key = f"dropped {topic}"
         self.counts[key] = self.counts.get(key, 0) + 1
-        self.logger.warn(
-            f"dropped a message on {topic}: {reason} ({self.counts[key]} so far)",
-            throttle_duration_sec=1.0,
-        )
+        now = time.monotonic()
+        if now - self._warned.get(topic, float("-inf")) >= self.WARN_EVERY:
+            self._warned[topic] = now
+            self.logger.warn(f"dropped a message on {topic}: {reason} ({self.counts[key]} so far)")
 
     def accept(self, topic: str, reason: str | None) -> bool:
         """True for a usable message (``reason`` None); else drop it and return False."""
