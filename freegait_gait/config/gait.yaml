@@ -1,6 +1,10 @@
-# Parameters of the freegait_gait node.
+# Parameters of the freegait_gait node, with the code's defaults (GaitNodeConfig); each comment
+# says what the parameter means.
 /**/freegait_gait:
   ros__parameters:
-    strategy: ccn        # basic | ccn | tripod | learned (freegait_learner); can be changed while running (ros2 param set)
-    seed: 0              # seed of strategies that draw (learned)
-    rules_in_step: true  # learned: wait for the rules learned from the slice before (lockstep); false: act with the latest (several robots, one learner)
+    # Gait strategy: basic, ccn, tripod, or learned (from freegait_learner, when installed); can be changed while running (ros2 param set), an unknown name is refused.
+    strategy: ccn
+    # Seed of strategies that draw (learned).
+    seed: 0
+    # A strategy that acts with learned rules (learned) waits for the rules learned from the slice before (lockstep: the run over the graph is the in-process one); false: it acts with the latest rules it has (several robots feed one learner).
+    rules_in_step: true

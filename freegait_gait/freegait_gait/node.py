@@ -4,9 +4,10 @@ from __future__ import annotations
 
 import sys
 import time
+from dataclasses import dataclass
 
 from diagnostic_msgs.msg import DiagnosticArray
-from rcl_interfaces.msg import ParameterDescriptor, SetParametersResult
+from rcl_interfaces.msg import SetParametersResult
 from rclpy.duration import Duration
 from rclpy.exceptions import ParameterException
 from rclpy.node import Node
@@ -30,7 +31,8 @@ from freegait_msgs.contract import (
     TAKE_ALL_QOS,
 )
 from freegait_msgs.msg import GaitState, LegStates, RuleSet, StepCommand
-from freegait_msgs.node_main import QUIET, InputGuard, diagnostics, run_node
+from freegait_msgs.node_main import QUIET, InputGuard, declare_parameters, diagnostics, run_node
+from freegait_msgs.params import param
 
 
 def gait_state_msg(msg: LegStates, decision: Decision, strategy: str) -> GaitState:
@@ -56,37 +58,34 @@ WAIT_WARNING = 3.0
 """Seconds a strategy may wait for what it needs to act (the learner's rules) before a warning."""
 
 
+@dataclass(frozen=True)
+class GaitNodeConfig:
+    """The gait node's parameters."""
+
+    strategy: str = param(
+        "ccn",
+        "Gait strategy: basic, ccn, tripod, or learned (from freegait_learner, when installed); "
+        "can be changed while running (ros2 param set), an unknown name is refused.",
+        live=True,
+    )
+    seed: int = param(0, "Seed of strategies that draw (learned).")
+    rules_in_step: bool = param(
+        True,
+        "A strategy that acts with learned rules (learned) waits for the rules learned from the "
+        "slice before (lockstep: the run over the graph is the in-process one); false: it acts "
+        "with the latest rules it has (several robots feed one learner).",
+    )
+
+
 class GaitNode(Node):
     """Hand-coded gait. See docs/nodes.md for topics and parameters."""
 
     def __init__(self, **kwargs) -> None:
         super().__init__("freegait_gait", **kwargs)
         self.strategies = available_strategies()
-        names = ", ".join(sorted(self.strategies))
-        self.seed = self.declare_parameter(
-            "seed",
-            0,
-            ParameterDescriptor(
-                description="Seed of strategies that draw (learned).", read_only=True
-            ),
-        ).value
-        self.rules_in_step = self.declare_parameter(
-            "rules_in_step",
-            True,
-            ParameterDescriptor(
-                description="A strategy that acts with learned rules (learned) waits for the rules "
-                "learned from the slice before (lockstep: the run over the graph is the in-process "
-                "one); false: it acts with the latest rules it has (several robots feed one "
-                "learner).",
-                read_only=True,
-            ),
-        ).value
-        self.declare_parameter(
-            "strategy",
-            "ccn",
-            ParameterDescriptor(description=f"Gait strategy, one of: {names}. Can change live."),
-        )
-        self.strategy = self._build(self.get_parameter("strategy").value)
+        config = declare_parameters(self, GaitNodeConfig)
+        self.seed, self.rules_in_step = config.seed, config.rules_in_step
+        self.strategy = self._build(config.strategy)
         self.add_on_set_parameters_callback(self.on_set_parameters)
         self.last_slice: int | None = None
         self.answered: tuple[LegStates, StepCommand] | None = None  # the last state, its answer

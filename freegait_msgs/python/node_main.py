@@ -27,11 +27,14 @@ seven publishers had fourteen. The subscriber that is incompatible reports it on
 
 
 def declare_parameters(node: Node, cls):
-    """Declare every field of the dataclass ``cls`` as a read-only parameter of ``node`` (its
-    default, and its ``doc`` metadata as the description); return ``cls`` filled with the values."""
+    """Declare every field of the dataclass ``cls`` as a parameter of ``node`` (its default, its
+    ``doc`` metadata as the description, read-only unless ``live``); return ``cls`` filled with
+    the values."""
     values = {}
     for f in dataclasses.fields(cls):
-        descriptor = ParameterDescriptor(description=f.metadata["doc"], read_only=True)
+        descriptor = ParameterDescriptor(
+            description=f.metadata["doc"], read_only=not f.metadata["live"]
+        )
         values[f.name] = node.declare_parameter(f.name, f.default, descriptor).value
     return cls(**values)
 
