@@ -61,3 +61,99 @@ replaces one not yet delivered to a slow reader (in lockstep the next state wait
 so a commander gets every one). Every other topic of the robot's and the gait's (rewards, step
 commands, rule increments) keeps a history of 100 for transient-local readers: a reader that
 matched late or fell behind by fewer than 100 slices still gets every message."""
+
+TYPES = {
+    CMD_VEL: "geometry_msgs/msg/Twist",
+    LEG_STATES: "freegait_msgs/msg/LegStates",
+    STEP_COMMAND: "freegait_msgs/msg/StepCommand",
+    REWARD: "freegait_msgs/msg/Reward",
+    GAIT_STATE: "freegait_msgs/msg/GaitState",
+    RULES: "freegait_msgs/msg/RuleSet",
+    RULES_SNAPSHOT: "freegait_msgs/msg/RuleSet",
+    ODOM: "nav_msgs/msg/Odometry",
+    TF: "tf2_msgs/msg/TFMessage",
+    TERRAIN: "nav_msgs/msg/OccupancyGrid",
+    MARKERS: "visualization_msgs/msg/MarkerArray",
+    DIAGNOSTICS: "diagnostic_msgs/msg/DiagnosticArray",
+}
+"""Each topic's message type (``cmd_vel`` is ``geometry_msgs/msg/TwistStamped`` when the robot's
+``cmd_vel_stamped`` is set)."""
+
+NOTES = {
+    CMD_VEL: "Direction of linear x/y = heading, angular z turns the body; zero = stand. The gait "
+    "node does not need it: LegStates carries the heading, the turn and the rear margins.",
+    LEG_STATES: "One per slice, carries its slice index, the heading, the turn (rad/m), lifted "
+    "legs, feet, rear margins. The gait and the learner subscribe with depth 100: no slice is "
+    "overwritten while they work.",
+    STEP_COMMAND: "Must carry the current slice; an up set that is not one of the 18 stable ones "
+    "is refused and the robot holds. The robot subscribes volatile: never a stale command.",
+    REWARD: "Advance of the slice [m], unblocked_advance, blocked, held, and executed: the up set "
+    "the robot executed (all false when it held). A learner or recorder discovered late loses "
+    "no slice.",
+    GAIT_STATE: "Relations, state string, CCN, allowed legs, virtual state when different; built "
+    "only when someone subscribes.",
+    RULES: "Increment after each learned slice: the changed rules as one array per field, removed "
+    "ids, and how actions are evaluated (beta, eta, the learner's switches); slice = the slice "
+    "these rules are to act on (in a fleet: the count of slices learned); header stamps order the "
+    "two topics.",
+    RULES_SNAPSHOT: "The whole set, for late joiners: at start, after a reset, at the start of a "
+    "new run, every snapshot_every slices, and once a second when no slice passed.",
+    ODOM: "odom -> base_link (position and yaw), REP 105; twist in base_link; same stamp as the "
+    "leg states it goes out with, so as the slice's reward (the first one, of the start pose, "
+    "has none).",
+    TF: "odom -> base_link.",
+    TERRAIN: "Holes = 100, ground = 0; an empty grid when flat.",
+    MARKERS: "Feet (green down, red up), each leg's workspace outline (a line strip), heading "
+    "arrow, in base_link.",
+    DIAGNOSTICS: "1 Hz, one status per node: the robot's interlock counters and its current slice "
+    "in a status named '<node name>: interlock' (also on every refusal), the "
+    "gait's strategy, wait and dropped inputs, the learner's rules, slices learned, lag, slices "
+    "lost, last save and dropped inputs.",
+}
+"""What each topic carries, for the node reference (docs/reference.md)."""
+
+_ROBOT = {
+    LEG_STATES: LATCHED_QOS,
+    REWARD: HISTORY_QOS,
+    ODOM: STREAM_QOS,
+    TF: TF_QOS,
+    MARKERS: STREAM_QOS,
+    DIAGNOSTICS: STREAM_QOS,
+}
+ENDPOINTS = {
+    "driver": {
+        "publishes": _ROBOT,
+        "subscribes": {STEP_COMMAND: COMMAND_QOS, CMD_VEL: COMMAND_QOS},
+        "services": {},
+    },
+    "sim": {
+        "publishes": {**_ROBOT, TERRAIN: LATCHED_QOS},
+        "subscribes": {STEP_COMMAND: COMMAND_QOS, CMD_VEL: COMMAND_QOS},
+        "services": {},
+    },
+    "gait": {
+        "publishes": {STEP_COMMAND: HISTORY_QOS, GAIT_STATE: STREAM_QOS, DIAGNOSTICS: STREAM_QOS},
+        "subscribes": {LEG_STATES: TAKE_ALL_QOS, RULES: RULES_QOS, RULES_SNAPSHOT: TAKE_ALL_QOS},
+        "services": {},
+    },
+    "learner": {
+        "publishes": {RULES: RULES_QOS, RULES_SNAPSHOT: LATCHED_QOS, DIAGNOSTICS: STREAM_QOS},
+        "subscribes": {LEG_STATES: TAKE_ALL_QOS, REWARD: HISTORY_QOS},
+        "services": {
+            "~/save": "std_srvs/srv/Trigger: save the rules to rules_file now.",
+            "~/reset": "std_srvs/srv/Trigger: start again from the initial rules.",
+        },
+    },
+}
+"""Each kind of node's side of the contract: the topics it publishes and subscribes with their
+QoS, and its services. The robot is the sim node or the hardware driver (which has no terrain
+map to publish); a learner of a fleet subscribes to each robot's topics under its namespace.
+tests/test_contract.py checks these against the nodes themselves."""
+
+EXECUTABLES = {
+    "sim_node": "sim",
+    "driver_node": "driver",
+    "gait_node": "gait",
+    "learner_node": "learner",
+}
+"""The graph files' executables and the kind of node each one is."""
