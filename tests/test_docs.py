@@ -1,6 +1,8 @@
-"""The README and docs/: every relative link and image resolves, and the README links every page
-of docs/."""
+"""The README and docs/: every relative link and image resolves, the README links every page of
+docs/, and the generated pages (docs/generate.py) are what the generator writes."""
 
+import dataclasses
+import importlib.util
 import re
 from pathlib import Path
 
@@ -42,3 +44,28 @@ def test_a_broken_link_is_found(tmp_path):
     assert links(page) == ["missing.md", "#title", "#none"]
     assert not (tmp_path / "missing.md").exists()
     assert "title" in anchors(page) and "none" not in anchors(page)
+
+
+def generator():
+    spec = importlib.util.spec_from_file_location("generate", TOP / "docs" / "generate.py")
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    return module
+
+
+def test_the_node_reference_and_the_graph_picture_are_what_the_generator_writes():
+    gen = generator()
+    assert gen.stale() == [], "run: source ros2_ws/env.sh && python docs/generate.py"
+
+
+def test_the_reference_lists_every_parameter_and_topic_and_goes_stale_when_one_changes():
+    gen = generator()
+    text = gen.reference()
+    for _, _, classes in gen.NODES.values():
+        for cls in classes:
+            for f in dataclasses.fields(cls):
+                assert f"| `{f.name}` |" in text and gen.cell(f.metadata["doc"]) in text
+    for topic, kind in gen.contract.TYPES.items():
+        assert f"| `{topic}` | `{kind}` |" in text
+    gen.contract.NOTES[gen.contract.TERRAIN] = "changed"
+    assert gen.DOCS / "reference.md" in gen.stale()
