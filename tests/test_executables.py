@@ -40,13 +40,13 @@ def test_installed_sim_node_walks_for_a_test_node_and_stops_cleanly(graph, sig):
         code, out = stop(sim, sig)
     assert [r.advance for r in probe.rewards] == pytest.approx(
         [0.0275920] + [0.0531747] * 7, abs=1e-7
-    )  # README: the tripod by hand
+    )  # docs/model.md: the tripod by hand
     assert code == 0, out
     assert "up: lockstep mode" in out
 
 
 def test_readme_measurement_sim_and_probe_as_two_processes(domain_id):
-    """The README's measurement of the tripod advance: two processes, over topics."""
+    """docs/model.md's measurement of the tripod advance: two processes, over topics."""
     sim = start("freegait_sim", "sim_node", "--ros-args", "--params-file", PARAMS, domain=domain_id)
     try:
         probe = start(

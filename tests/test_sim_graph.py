@@ -37,7 +37,7 @@ def test_tripod_in_lockstep_over_dds_odometry_equals_sum_of_rewards(graph):
     graph.spin_until(lambda: probe.done)
     assert [r.slice for r in probe.rewards] == list(range(20))
     advances = [r.advance for r in probe.rewards]
-    # README: tripod from the nominal posture, 0.0275920 m, then 1.9 x 0.0279867 m per slice
+    # docs/model.md: tripod from the nominal posture, 0.0275920 m, then 1.9 x 0.0279867 m per slice
     assert advances[0] == pytest.approx(0.0275920, abs=1e-7)
     assert advances[1:] == pytest.approx([0.0531747] * 19, abs=1e-7)
     final = probe.final_odom().pose.pose.position

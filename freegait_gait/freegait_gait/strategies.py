@@ -71,7 +71,7 @@ class CcnRecovery:
     """Basic rule applied to a virtual gait state that the CCN recovery rewrites keep at CCN 3.
 
     The virtual symbols persist across slices (SPEC §2 note: recomputed from scratch they would
-    change no decision). Choices, documented in the README:
+    change no decision). Choices, documented in docs/nodes.md:
 
     * a remembered symbol is dropped when the real relation agrees with it, when a leg next to it
       is in the air (that leg just stepped, so the relation is the step's result), and all of them

@@ -14,17 +14,17 @@
     learn: true
     # Namespaces of the robots to learn from, comma-separated (e.g. robot1,robot2); empty: the one robot in the node's namespace.
     robots: ""
-    # Discount factor gamma [1] (our choice: learning_curve --set gamma=0.9 learns less, README).
+    # Discount factor gamma [1] (our choice: learning_curve --set gamma=0.9 learns less, docs/learner.md).
     gamma: 0.5
-    # Floor of the learning rate m = max(alpha, 1/(n+1)), n the rule's updates so far: an average until 1/(n+1) reaches alpha (SPEC's Venturini averaging; n rather than the confidence index i, which can drop) [1] (our choice: 0.05 before, README).
+    # Floor of the learning rate m = max(alpha, 1/(n+1)), n the rule's updates so far: an average until 1/(n+1) reaches alpha (SPEC's Venturini averaging; n rather than the confidence index i, which can drop) [1] (our choice: 0.05 before, docs/learner.md).
     alpha: 0.02
     # Maximum confidence beta < 1 [1] (JAIR's figure).
     beta: 0.8
-    # Confidence index at which the confidence reaches beta (our choice: JAIR's figure has 7; a rule must then have predicted well 50 times before it wins on its own error, README).
+    # Confidence index at which the confidence reaches beta (our choice: JAIR's figure has 7; a rule must then have predicted well 50 times before it wins on its own error, docs/learner.md).
     eta: 50.0
     # At most tau new rules per slice (our choice; JAIR names the bound).
     tau: 5
-    # Cap on the number of rules mu (our choice: 1000 before, README).
+    # Cap on the number of rules mu (our choice: 1000 before, docs/learner.md).
     mu: 3000
     # A rule is redundant when a more general rule's value is within this [m] and its error is not larger (our choice of the test JAIR leaves open).
     redundancy: 0.01

@@ -35,23 +35,25 @@ class PartialRuleParams:
     gamma: float = param(
         0.5,
         "Discount factor gamma [1] (our choice: learning_curve --set gamma=0.9 learns less, "
-        "README).",
+        "docs/learner.md).",
     )
     alpha: float = param(
         0.02,
         "Floor of the learning rate m = max(alpha, 1/(n+1)), n the rule's updates so far: an "
         "average until 1/(n+1) reaches alpha (SPEC's Venturini averaging; n rather than the "
-        "confidence index i, which can drop) [1] (our choice: 0.05 before, README).",
+        "confidence index i, which can drop) [1] (our choice: 0.05 before, docs/learner.md).",
     )
     beta: float = param(0.8, "Maximum confidence beta < 1 [1] (JAIR's figure).")
     eta: float = param(
         50.0,
         "Confidence index at which the confidence reaches beta (our choice: JAIR's figure has "
         "7; a rule must then have predicted well 50 times before it wins on its own error, "
-        "README).",
+        "docs/learner.md).",
     )
     tau: int = param(5, "At most tau new rules per slice (our choice; JAIR names the bound).")
-    mu: int = param(3000, "Cap on the number of rules mu (our choice: 1000 before, README).")
+    mu: int = param(
+        3000, "Cap on the number of rules mu (our choice: 1000 before, docs/learner.md)."
+    )
     redundancy: float = param(
         0.01,
         "A rule is redundant when a more general rule's value is within this [m] and its error "

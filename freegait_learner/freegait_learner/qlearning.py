@@ -20,7 +20,7 @@ class QLearningParams:
     gamma: float = param(
         0.9,
         "Discount factor [1] (our choice: at the partial-rule learner's 0.5 its optimistic start "
-        "never settles and it walks at 4 mm/slice, README).",
+        "never settles and it walks at 4 mm/slice, docs/learner.md).",
     )
     alpha: float = param(0.1, "Learning rate [1] (our choice).")
     epsilon: float = param(0.05, "Share of random actions (epsilon-greedy) [1] (our choice).")

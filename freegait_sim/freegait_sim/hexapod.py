@@ -351,7 +351,7 @@ class Hexapod:
         if not self.standing:
             reach, rate, landing = self._landing(v, w)
             # each stepper's displacement along its unit direction, in units of advance (a foot
-            # that supports moves |d_i| per unit): our choice, see the README's model choices
+            # that supports moves |d_i| per unit): our choice, see docs/model.md
             along = np.sum((landing - offsets) * reach, axis=1) / np.maximum(rate, MIN_RATE)
             stepped = float(np.sum(along[triggers]))
             offsets[triggers] = landing[triggers]

@@ -237,7 +237,7 @@ def test_zero_velocity_stands():
 
 
 def test_tripod_on_a_straight_flat_line_matches_the_hand_computation():
-    # From the nominal posture: first slice L = 0.027, then 2L = 0.054 per slice (README).
+    # From the nominal posture: first slice L = 0.027, then 2L = 0.054 per slice (docs/model.md).
     hexapod = robot()
     rewards = [hexapod.step(up(*((1, 4, 5), (2, 3, 6))[k % 2]))[1] for k in range(20)]
     assert rewards[0] == pytest.approx(L)
@@ -274,7 +274,7 @@ RHO = math.sqrt(0.1**2 + 0.08**2)  # front and rear nominal points' distance to 
 
 
 def test_tripod_on_the_ellipses_by_hand():
-    """The README's tripod on a straight flat line, by hand."""
+    """The tripod on a straight flat line, by hand (docs/model.md)."""
     # Heading +x from the nominal posture, legs 1, 4, 5 step to 0.9 x the boundary ahead:
     # S = 2 * 0.9 * 0.0279867 + 0.9 * 0.036 = 0.0827761, n = 3 -> advance 0.0275920 m.
     hexapod = robot(workspace_shape="ellipse")
