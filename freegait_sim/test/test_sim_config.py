@@ -1,9 +1,9 @@
-"""config/sim.yaml and docs/nodes.md carry every parameter of the node, with the code's defaults."""
+"""config/sim.yaml carries every parameter of the node, with the code's defaults (docs/reference.md
+is generated from the same dataclasses: tests/test_docs.py)."""
 
 import dataclasses
 from pathlib import Path
 
-import pytest
 import yaml
 
 from freegait_sim.hexapod import HexapodParams
@@ -19,8 +19,3 @@ def test_yaml_has_every_parameter_with_its_default():
     assert set(params) == {f.name for f in FIELDS}
     for f in FIELDS:
         assert params[f.name] == f.default and type(params[f.name]) is type(f.default), f.name
-
-
-@pytest.mark.parametrize("field", FIELDS, ids=lambda f: f.name)
-def test_the_node_reference_documents_every_parameter(field):
-    assert f"`{field.name}`" in (PKG.parent / "docs" / "nodes.md").read_text()
