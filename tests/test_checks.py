@@ -68,7 +68,7 @@ def rule_set(rules, **change) -> RuleSet:
     """A RuleSet of ``rules`` (one dict of fields each), its arrays filled rule by rule."""
     arrays = {field: [r[field] for r in rules] for field in rule()}
     good = dict(slice=9, snapshot=False, removed_ids=[7], empty_rule_error=0.01, beta=0.8,
-                eta=7.0)  # fmt: skip
+                eta=7.0, features="paper")  # fmt: skip
     return RuleSet(**(arrays | good | change))
 
 
@@ -77,6 +77,9 @@ def rule_set(rules, **change) -> RuleSet:
     [
         (rule_set([rule()]), None),
         (rule_set([rule(view_mask=1 << 12)]), "beyond its field"),
+        (rule_set([rule(view_mask=1 << 12, view_values=0)], features="margins"), None),
+        (rule_set([rule(view_mask=1 << 24)], features="margins"), "beyond its field"),
+        (rule_set([rule()], features="feet"), "unknown features 'feet'"),
         (rule_set([rule(command_mask=1 << 6)]), "beyond its field"),
         (rule_set([rule(view_values=4)]), "outside its mask"),
         (rule_set([rule(q=math.nan)]), "rule 5: q or e not finite"),

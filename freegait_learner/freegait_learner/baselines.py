@@ -1,8 +1,9 @@
 """baselines: what a practitioner would pick today, on the same task, harness and seeds as
 learning_curve: Stable-Baselines3 DQN and sb3-contrib MaskablePPO, each on the paper's 12
-features and on the full observation (feet, rear margins, legs lifted).
+features, on the ``margins`` set's 24 (the partial-rule learner's ``features`` parameter) and on
+the full observation (feet, rear margins, legs lifted).
 
-    baselines [--agents dqn maskable_ppo] [--observations features full] [--seeds 10]
+    baselines [--agents dqn maskable_ppo] [--observations features margins full] [--seeds 10]
               [--slices 20000]
 
 Needs the optional extra (torch is large): ``ros2_ws/.venv/bin/pip install -r
@@ -25,20 +26,24 @@ import gymnasium as gym
 import numpy as np
 
 from freegait_learner.experiment import SCENARIOS, run
-from freegait_learner.partial_rules import ACTIONS, features, up_list
+from freegait_learner.partial_rules import ACTIONS, situation, up_list
+from freegait_msgs.checks import FEATURE_BITS
 from freegait_msgs.robot import STABLE_UP_MASKS
 from freegait_sim.hexapod import Hexapod, HexapodParams
 
-OBSERVATIONS = ("features", "full")
+OBSERVATIONS = ("features", "margins", "full")
+SETS = {"features": "paper", "margins": "margins"}
+"""The observations that are a feature set of the learner's, and which."""
 
 
 def observation(kind: str, state, nominal: np.ndarray, reach: float) -> np.ndarray:
-    """The agent's view of a slice's leg states: the 12 features as 0/1, or the full observation:
-    feet offsets from their nominal points and rear margins in units of ``reach`` (the largest
-    semi-axis), and the legs lifted (24 numbers)."""
-    if kind == "features":
-        s = features(state.lifted, state.rear_margin)
-        return np.array([s >> b & 1 for b in range(12)], dtype=np.float32)
+    """The agent's view of a slice's leg states: the bits of a feature set (``features``: the
+    paper's 12, ``margins``: 24) as 0/1, or the full observation: feet offsets from their nominal
+    points and rear margins in units of ``reach`` (the largest semi-axis), and the legs lifted
+    (24 numbers)."""
+    if kind in SETS:
+        s = situation(SETS[kind], state.lifted, state.rear_margin)
+        return np.array([s >> b & 1 for b in range(FEATURE_BITS[SETS[kind]])], dtype=np.float32)
     offsets = ((state.feet - nominal) / reach).ravel()
     margins = np.asarray(state.rear_margin) / (2 * reach)
     return np.concatenate([offsets, margins, state.lifted]).astype(np.float32)
@@ -59,7 +64,7 @@ class GaitEnv(gym.Env):
         self.kind, self.masked, self.seed_ = kind, masked, seed
         self.hexapod = Hexapod(params)
         self.reach = max(params.semi_axes())
-        size = 12 if kind == "features" else 24
+        size = FEATURE_BITS[SETS[kind]] if kind in SETS else 24
         self.observation_space = gym.spaces.Box(-2.0, 2.0, (size,), np.float32)
         self.action_space = gym.spaces.Discrete(64 if masked else len(ACTIONS))
         self.rewards: list[float] = []

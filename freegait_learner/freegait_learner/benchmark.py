@@ -5,7 +5,7 @@ Time per slice is the marginal cost of the slices after ``--warmup`` (the partia
 holds its cap of mu = 3000 rules by then): a run of ``--slices`` slices minus a run of ``--warmup``
 slices of the same seed, best of ``--repeats``, on the paper's random-heading scenario. It
 includes the simulated robot, as the loop does. Memory is what the agent has learned: the rule
-arrays, or the Q table.
+arrays, or the Q table's rows. Each learner is measured on each feature set (``features``).
 """
 
 from __future__ import annotations
@@ -16,7 +16,7 @@ import time
 from collections.abc import Callable
 
 from freegait_learner.experiment import LEARNERS, SCENARIOS, agent_params, learn, run
-from freegait_learner.partial_rules import PartialRuleLearner, RuleSet
+from freegait_learner.partial_rules import FEATURES, PartialRuleLearner, RuleSet
 
 
 def per_slice(walk: Callable[[int], object], slices: int, warmup: int, repeats: int):
@@ -38,26 +38,27 @@ def learned_bytes(learner) -> tuple[int | None, int]:
     if isinstance(learner, PartialRuleLearner):
         rules = learner.rules
         return len(rules), sum(getattr(rules, name).nbytes for name in RuleSet.ARRAYS)
-    return None, learner.q.nbytes
+    return None, sum(row.nbytes for row in learner.q.values())
 
 
 def measure(slices: int, warmup: int, repeats: int, seed: int, **overrides) -> list[dict]:
-    """One row per gait: ``name``, ``seconds`` per slice, ``rules``, ``bytes`` (None for ccn).
-    ``overrides``: agent parameters (``experiment.agent_params``)."""
+    """One row per gait (each learner on each feature set): ``name``, ``seconds`` per slice,
+    ``rules``, ``bytes`` (None for ccn). ``overrides``: agent parameters
+    (``experiment.agent_params``)."""
     scenario = SCENARIOS["headings"]
     seconds, _ = per_slice(lambda n: run("ccn", scenario, seed, n), slices, warmup, repeats)
     rows = [{"name": "ccn (hand-coded)", "seconds": seconds, "rules": None, "bytes": None}]
-    for agent in LEARNERS:
+    for agent, kind in ((a, k) for a in LEARNERS for k in FEATURES):
+        params = agent_params(agent, overrides) | {"features": kind}
         seconds, result = per_slice(
-            lambda n, agent=agent: learn(
-                agent, scenario, seed, n, **agent_params(agent, overrides)
-            ),
+            lambda n, agent=agent, params=params: learn(agent, scenario, seed, n, **params),
             slices,
             warmup,
             repeats,
         )
         rules, size = learned_bytes(result.learner)
-        rows.append({"name": agent, "seconds": seconds, "rules": rules, "bytes": size})
+        name = f"{agent}, {kind} features"
+        rows.append({"name": name, "seconds": seconds, "rules": rules, "bytes": size})
     return rows
 
 

@@ -47,14 +47,15 @@ def rule_set_msg(
     )
 
 
-EVALUATION = ("descend", "fading", "command_winners", "tie_break")
-"""The learner's parameters that decide how actions are evaluated, carried by every RuleSet (with
-beta and eta) so that an acting node evaluates exactly as the learner does."""
+EVALUATION = ("descend", "fading", "command_winners", "tie_break", "features")
+"""The learner's parameters that decide how actions are evaluated (and on which features),
+carried by every RuleSet (with beta and eta) so that an acting node evaluates exactly as the
+learner does."""
 
 # RuleSet message field -> rule set array and the message's array type code.
 _FIELDS = {
-    "view_mask": ("view_mask", "H"),
-    "view_values": ("view_values", "H"),
+    "view_mask": ("view_mask", "I"),
+    "view_values": ("view_values", "I"),
     "command_mask": ("command_mask", "B"),
     "command_values": ("command_values", "B"),
     "q": ("q", "d"),
@@ -126,6 +127,7 @@ class RuleMirror:
             ids=ids[order],
             n_initial=0,
             next_id=int(ids.max()) + 1,
+            features=msg.features,
         )
         self.params = PartialRuleParams(
             beta=msg.beta, eta=msg.eta, **{name: getattr(msg, name) for name in EVALUATION}

@@ -58,8 +58,8 @@ from freegait_learner.partial_rules import (
     ACTIONS,
     PartialRuleLearner,
     confidence,
-    features,
     lifted_mask,
+    situation,
     up_list,
     winners,
 )
@@ -148,10 +148,11 @@ class FeatureTripod:
         self.values: list[float] = []
 
     def decide(self, slice_: int, lifted, rear_margin) -> Decision:
-        situation = features(lifted, rear_margin)
-        action = feature_tripod(situation)
+        kind = "paper" if self.learner is None else self.learner.params.features
+        s = situation(kind, lifted, rear_margin)
+        action = feature_tripod(s)
         if self.learner is not None:
-            self.values.append(float(self.learner.values(situation)[action]))
+            self.values.append(float(self.learner.values(s)[action]))
         return decision(action, rear_margin)
 
 
@@ -179,10 +180,10 @@ class AgainstTripod:
         self.cost: list[float] = []
 
     def decide(self, slice_: int, lifted, rear_margin) -> Decision:
-        situation = features(lifted, rear_margin)
-        action, tripod = self.learner.greedy(situation), feature_tripod(situation)
+        s = situation(self.learner.params.features, lifted, rear_margin)
+        action, tripod = self.learner.greedy(s), feature_tripod(s)
         if action != tripod:
-            values = self.learner.values(situation)
+            values = self.learner.values(s)
             self.partial.append(bool((ACTIONS[action] & ~ACTIONS[tripod]) == 0))
             self.preferred_by.append(float(values[action] - values[tripod]))
             tried = [

@@ -16,9 +16,9 @@ from freegait_gait.rules import ccn, relations
 from freegait_gait.strategies import STRATEGIES, Decision
 from freegait_learner.partial_rules import (
     ACTIONS,
+    FEATURES,
     PartialRuleLearner,
     PartialRuleParams,
-    features,
     up_list,
 )
 from freegait_learner.qlearning import QLearner, QLearningParams
@@ -231,6 +231,7 @@ def learn(
     options = None if feet_offsets is None else {"feet_offsets": feet_offsets}
     learner_cls, params_cls = LEARNERS[agent]
     learner = learner_cls(params_cls(**agent_params))
+    situation_of = FEATURES[learner.params.features]
     act_rng, learn_rng = np.random.default_rng([seed, 1]), np.random.default_rng([seed, 2])
     rewards, actions = np.empty(slices), np.empty(slices, dtype=np.int64)
     blocked = np.empty(slices, dtype=bool)
@@ -238,7 +239,7 @@ def learn(
         if k == 0 or (episode and k % episode == 0):
             learner.cut()  # an episode's rewards do not follow from the last one's actions
             state, _ = hexapod.reset(seed=seed, options=options)
-            situation = features(state.lifted, state.rear_margin)
+            situation = situation_of(state.lifted, state.rear_margin)
         if behaviour is None:
             action = learner.act(situation, act_rng)
         else:
@@ -250,7 +251,7 @@ def learn(
         blocked[k] = info["blocked"]
         if watch is not None:
             watch.acted(k, learner, before, situation, action, rewards[k], info)
-        situation = features(state.lifted, state.rear_margin)
+        situation = situation_of(state.lifted, state.rear_margin)
         learner.learn(rewards[k], situation, learn_rng)
         if watch is not None:
             watch.learned(k, learner)

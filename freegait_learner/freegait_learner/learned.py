@@ -17,7 +17,7 @@ from freegait_learner.partial_rules import (
     PartialRuleParams,
     RuleSet,
     evaluate,
-    features,
+    situation,
     up_list,
 )
 
@@ -63,8 +63,9 @@ class Learned:
         return self.mirror.slice == slice_
 
     def decide(self, slice_: int, lifted: Sequence[bool], rear_margin: Sequence[float]) -> Decision:
-        situation = features(lifted, rear_margin)
-        action = evaluate(self.mirror.rules, situation, self.mirror.params, self.rng).action
+        params = self.mirror.params
+        s = situation(params.features, lifted, rear_margin)
+        action = evaluate(self.mirror.rules, s, params, self.rng).action
         return decision(action, rear_margin)
 
 
@@ -78,4 +79,5 @@ class Greedy:
         self.learner = learner
 
     def decide(self, slice_: int, lifted: Sequence[bool], rear_margin: Sequence[float]) -> Decision:
-        return decision(self.learner.greedy(features(lifted, rear_margin)), rear_margin)
+        s = situation(self.learner.params.features, lifted, rear_margin)
+        return decision(self.learner.greedy(s), rear_margin)

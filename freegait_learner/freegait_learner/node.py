@@ -33,7 +33,7 @@ from freegait_learner.partial_rules import (
     ACTIONS,
     PartialRuleLearner,
     PartialRuleParams,
-    features,
+    situation,
 )
 from freegait_msgs import checks
 from freegait_msgs.contract import (
@@ -324,12 +324,14 @@ class LearnerNode(Node):
         lr, state, following = self.learner, stream.states[k], stream.states[k + 1]
         reward = stream.rewards[k]
         executed = up_mask(reward.executed)  # one of the 18: checks.reward
+        kind = self.params.features
         lr.observe(
-            features(state.lifted, state.rear_margin), int(np.flatnonzero(ACTIONS == executed)[0])
+            situation(kind, state.lifted, state.rear_margin),
+            int(np.flatnonzero(ACTIONS == executed)[0]),
         )
         lr.learn(
             reward.advance,
-            features(following.lifted, following.rear_margin),
+            situation(kind, following.lifted, following.rear_margin),
             self.rng,
             stream.name,
         )

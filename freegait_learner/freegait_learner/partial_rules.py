@@ -3,8 +3,10 @@
 Pure Python + numpy, readable top to bottom: situation features, the rule set (packed bit masks in
 numpy arrays), action evaluation, statistics update, rule creation and elimination.
 
-Situation: 12 binary features, two per leg (bit ``2*(leg-1)``: the leg is lifted; bit
-``2*(leg-1)+1``: the leg is nearer to its rear border than its clockwise neighbour).
+Situation: with the ``paper`` features (the default), 12 binary features, two per leg (bit
+``2*(leg-1)``: the leg is lifted; bit ``2*(leg-1)+1``: the leg is nearer to its rear border than
+its clockwise neighbour); the ``margins`` set adds two bits per leg on its rear margin
+(``margin_features``).
 Actions: the 18 sets of legs up with no two neighbours (bit ``leg-1`` set = up).
 A rule (view, command) is active when ``situation & view_mask == view_values`` and in accordance
 with an action when ``action & command_mask == command_values``.
@@ -19,6 +21,7 @@ import numpy as np
 
 from freegait_gait.rules import relations
 from freegait_learner.returns import Returns
+from freegait_msgs.checks import FEATURE_BITS
 from freegait_msgs.params import param
 from freegait_msgs.robot import CIRCUIT, STABLE_UP_MASKS
 
@@ -102,6 +105,16 @@ class PartialRuleParams:
         "gamma and n_step, and the bootstrapped value damped to (1 - gamma) gamma^n (our switch, "
         "freegait_learner.returns; off: discounted sums, the paper's).",
     )
+    features: str = param(
+        "paper",
+        "The situation's features: paper, the paper's 12 bits; margins, those and two bits per "
+        "leg on its rear margin, below 10 mm and below 25 mm (24 bits, beyond the paper; "
+        "docs/learner.md).",
+    )
+
+    def __post_init__(self) -> None:
+        if self.features not in FEATURES:
+            raise ValueError(f"features must be one of {sorted(FEATURES)}, not {self.features!r}")
 
 
 def features(lifted: Sequence[bool], rear_margin: Sequence[float]) -> int:
@@ -114,6 +127,32 @@ def features(lifted: Sequence[bool], rear_margin: Sequence[float]) -> int:
         if rels[k] == ">":  # leg is nearer its border than its clockwise neighbour CIRCUIT[k+1]
             s |= 1 << (2 * (leg - 1) + 1)
     return s
+
+
+MARGIN_LEVELS = (0.010, 0.025)
+"""The ``margins`` set's two rear-margin levels [m]: about a quarter and two thirds of a slice's
+advance of the tripod on the default workspaces (40 mm), so a leg below the first blocks the next
+slice's advance if it stays down, and one below the second limits it."""
+
+
+def margin_features(lifted: Sequence[bool], rear_margin: Sequence[float]) -> int:
+    """The 24-bit situation of the ``margins`` set: the paper's 12 bits, then for each leg (bits
+    ``12 + 2*(leg-1) + j``) whether its rear margin is below ``MARGIN_LEVELS[j]``."""
+    s = features(lifted, rear_margin)
+    for leg in range(6):
+        for j, level in enumerate(MARGIN_LEVELS):
+            if rear_margin[leg] < level:
+                s |= 1 << (12 + 2 * leg + j)
+    return s
+
+
+FEATURES = {"paper": features, "margins": margin_features}
+"""The feature sets by name; ``freegait_msgs.checks.FEATURE_BITS`` has their widths."""
+
+
+def situation(feature_set: str, lifted: Sequence[bool], rear_margin: Sequence[float]) -> int:
+    """The situation of a slice's leg states in ``feature_set``."""
+    return FEATURES[feature_set](lifted, rear_margin)
 
 
 def up_list(action: int) -> list[bool]:
@@ -143,15 +182,18 @@ class RuleSet:
     ids: np.ndarray
     n_initial: int
     next_id: int
+    features: str = "paper"
+    """The feature set the views test (``FEATURES``)."""
 
     ARRAYS = ("view_mask", "view_values", "command_mask", "command_values", "q", "e", "i",
               "updates", "ids")  # fmt: skip
 
     @classmethod
-    def initial(cls, initial_error: float) -> RuleSet:
-        """The empty rule, every one-literal view (24) and every one-leg command (12)."""
+    def initial(cls, initial_error: float, features: str = "paper") -> RuleSet:
+        """The empty rule, every one-literal view (2 per feature) and every one-leg command
+        (12)."""
         rows = [(0, 0, 0, 0)]
-        rows += [(1 << f, v << f, 0, 0) for f in range(12) for v in (0, 1)]
+        rows += [(1 << f, v << f, 0, 0) for f in range(FEATURE_BITS[features]) for v in (0, 1)]
         rows += [(0, 0, 1 << leg, v << leg) for leg in range(6) for v in (0, 1)]
         a = np.array(rows, dtype=np.int64)
         n = len(rows)
@@ -159,7 +201,7 @@ class RuleSet:
             view_mask=a[:, 0], view_values=a[:, 1], command_mask=a[:, 2], command_values=a[:, 3],
             q=np.zeros(n), e=np.full(n, initial_error), i=np.zeros(n, dtype=np.int64),
             updates=np.zeros(n, dtype=np.int64), ids=np.arange(n, dtype=np.int64),
-            n_initial=n, next_id=n,
+            n_initial=n, next_id=n, features=features,
         )  # fmt: skip
 
     def __len__(self) -> int:
@@ -299,7 +341,14 @@ class PartialRuleLearner:
 
     def __init__(self, params: PartialRuleParams | None = None, rules: RuleSet | None = None):
         self.params = params or PartialRuleParams()
-        self.rules = rules if rules is not None else RuleSet.initial(self.params.initial_error)
+        if rules is None:
+            rules = RuleSet.initial(self.params.initial_error, self.params.features)
+        if rules.features != self.params.features:
+            raise ValueError(
+                f"rules learned on the {rules.features!r} features, not on this learner's "
+                f"{self.params.features!r}"
+            )
+        self.rules = rules
         self._last: tuple[int, int] | None = None  # (situation, action index)
         self.returns = Returns(self.params.n_step, self.params.gamma, self.params.average_values)
         self.target: float | None = None  # q* of the last update
@@ -416,9 +465,10 @@ class PartialRuleLearner:
         extra = len(r) - p.mu
         relevance = 1.0 / (1.0 + r.blended_error(p))
         order = r.n_initial + np.argsort(relevance[r.n_initial :], kind="stable")
-        # view and command in one mask and one value word: 12 feature bits, then 6 leg bits
-        mask = (r.view_mask | r.command_mask << 12).astype(np.int32)
-        values = (r.view_values | r.command_values << 12).astype(np.int32)
+        # view and command in one mask and one value word: the feature bits, then 6 leg bits
+        width = FEATURE_BITS[r.features]
+        mask = (r.view_mask | r.command_mask << width).astype(np.int64)
+        values = (r.view_values | r.command_values << width).astype(np.int64)
         redundant: list[int] = []
         for block in np.array_split(order, max(1, len(order) // 128)):
             # general[g, w]: rule g's view and command are subsets of rule w's, and g predicts w's
@@ -438,12 +488,16 @@ class PartialRuleLearner:
 
 
 def describe(rules: RuleSet, row: int) -> str:
-    """A rule in words: "if leg 2 up and leg 4 nearer than 6 -> leg 2 down: q ± e (n updates)"."""
+    """A rule in words: "if leg 2 up and leg 4 nearer than 6 -> leg 2 down: q ± e (n updates)";
+    a margin feature reads "leg 3 margin < 10 mm" (or ">=")."""
     parts = []
-    for f in range(12):
+    for f in range(FEATURE_BITS[rules.features]):
         if rules.view_mask[row] >> f & 1:
-            leg, kind, value = f // 2 + 1, f % 2, rules.view_values[row] >> f & 1
-            if kind == 0:
+            leg, kind, value = f % 12 // 2 + 1, f % 2, rules.view_values[row] >> f & 1
+            if f >= 12:
+                level = MARGIN_LEVELS[kind] * 1000
+                parts.append(f"leg {leg} margin {'<' if value else '>='} {level:g} mm")
+            elif kind == 0:
                 parts.append(f"leg {leg} {'up' if value else 'down'}")
             else:
                 cw = CIRCUIT[(CIRCUIT.index(leg) + 1) % 6]

@@ -1,5 +1,6 @@
-"""Tabular Q-learning baseline (Watkins & Dayan) on the partial-rule learner's task: the same 12
-features (4096 situations), the same 18 actions and the same reward. Pure Python + numpy."""
+"""Tabular Q-learning baseline (Watkins & Dayan) on the partial-rule learner's task: the same
+features (the paper's 12: 4096 situations; or the ``margins`` set's 24), the same 18 actions and
+the same reward. Pure Python + numpy."""
 
 from __future__ import annotations
 
@@ -8,7 +9,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from freegait_learner.partial_rules import ACTIONS
+from freegait_learner.partial_rules import ACTIONS, FEATURES
 from freegait_learner.returns import Returns
 from freegait_msgs.params import param
 
@@ -39,21 +40,37 @@ class QLearningParams:
         "The target scaled by 1 - gamma, as the partial-rule learner's average_values; "
         "initial_q is then compared with a reward, not a return.",
     )
+    features: str = param(
+        "paper",
+        "The situation's features, as the partial-rule learner's: paper (12 bits) or margins (24).",
+    )
+
+    def __post_init__(self) -> None:
+        if self.features not in FEATURES:
+            raise ValueError(f"features must be one of {sorted(FEATURES)}, not {self.features!r}")
 
 
 class QLearner:
     """Q[situation, action] with epsilon-greedy exploration; same act/learn interface as
-    ``PartialRuleLearner``."""
+    ``PartialRuleLearner``. The table holds a row for each situation met (``row``): 2^24 rows
+    of the ``margins`` set would not fit."""
 
     def __init__(self, params: QLearningParams | None = None) -> None:
         self.params = params or QLearningParams()
-        self.q = np.full((4096, len(ACTIONS)), self.params.initial_q)
+        self.q: dict[int, np.ndarray] = {}
         self._last: tuple[int, int] | None = None
         self.returns = Returns(self.params.n_step, self.params.gamma, self.params.average_values)
 
+    def row(self, situation: int) -> np.ndarray:
+        """shape (18,): the Q of each action in ``situation`` (initial_q where it was never
+        met)."""
+        if situation not in self.q:
+            self.q[situation] = np.full(len(ACTIONS), self.params.initial_q)
+        return self.q[situation]
+
     def act(self, situation: int, rng: np.random.Generator) -> int:
         explore = rng.random() < self.params.epsilon
-        row = self.q[situation]
+        row = self.row(situation)
         best = np.flatnonzero(row == row.max())
         action = int(rng.integers(len(ACTIONS))) if explore else int(rng.choice(best))
         self._last = (situation, action)
@@ -65,11 +82,11 @@ class QLearner:
 
     def values(self, situation: int) -> np.ndarray:
         """shape (18,): each action's Q in ``situation``."""
-        return self.q[situation]
+        return self.row(situation)
 
     def greedy(self, situation: int) -> int:
         """The action of largest Q (the first on a tie), without exploration."""
-        return int(np.argmax(self.q[situation]))
+        return int(np.argmax(self.row(situation)))
 
     def learn(
         self, reward: float, next_situation: int, rng: np.random.Generator, stream: Hashable = 0
@@ -78,8 +95,9 @@ class QLearner:
         if ready is None:
             return
         s, a, part = ready
-        target = part + self.returns.discount * self.q[next_situation].max()
-        self.q[s, a] += self.params.alpha * (target - self.q[s, a])
+        target = part + self.returns.discount * self.row(next_situation).max()
+        row = self.row(s)
+        row[a] += self.params.alpha * (target - row[a])
 
     def cut(self, stream: Hashable = 0) -> None:
         """The stream of slices breaks: the slices waiting for their target are dropped."""

@@ -3,7 +3,9 @@
 Every rule is stored with its fields and, for people, its text ("if leg 2 up and leg 4 nearer
 than 6 -> leg 2 down: q ± e (n updates)"). Saving is atomic (a temporary file in the same folder,
 then a rename), so a crash never leaves half a file; loading checks every field and says what is
-wrong with a file instead of failing later.
+wrong with a file instead of failing later. A file names the feature set its rules were learned on
+(``features``; a file without it is of the paper's); a learner on another set refuses the rules
+(``PartialRuleLearner``).
 """
 
 from __future__ import annotations
@@ -18,10 +20,11 @@ import numpy as np
 import yaml
 
 from freegait_learner.partial_rules import RuleSet, describe
+from freegait_msgs.checks import FEATURE_BITS
 
 FORMAT = "freegait-rules/1"
 _INT_FIELDS = ("id", "view_mask", "view_values", "command_mask", "command_values", "i", "updates")
-_LIMITS = {"view_mask": 4096, "view_values": 4096, "command_mask": 64, "command_values": 64}
+_LIMITS = {"command_mask": 64, "command_values": 64}
 
 
 class RuleFileError(ValueError):
@@ -32,6 +35,7 @@ def to_dict(rules: RuleSet) -> dict:
     """The rule set as plain data."""
     return {
         "format": FORMAT,
+        "features": rules.features,
         "n_initial": rules.n_initial,
         "next_id": rules.next_id,
         "rules": [
@@ -56,6 +60,10 @@ def from_dict(data, source: str = "rule set") -> RuleSet:
     """Plain data -> rule set, checked. Raises ``RuleFileError`` naming the first problem."""
     if not isinstance(data, dict) or data.get("format") != FORMAT:
         raise RuleFileError(f"{source}: not a {FORMAT} rule set")
+    features = data.get("features", "paper")  # files saved before the key are the paper's
+    if features not in FEATURE_BITS:
+        raise RuleFileError(f"{source}: unknown features {features!r}")
+    limits = _LIMITS | dict.fromkeys(("view_mask", "view_values"), 1 << FEATURE_BITS[features])
     try:
         rows = data["rules"]
         n_initial, next_id = int(data["n_initial"]), int(data["next_id"])
@@ -65,7 +73,7 @@ def from_dict(data, source: str = "rule set") -> RuleSet:
                 value = row[name]
                 if not isinstance(value, int) or isinstance(value, bool) or value < 0:
                     raise RuleFileError(f"{source}: rule {k}: {name} must be an integer >= 0")
-                if value >= _LIMITS.get(name, math.inf):
+                if value >= limits.get(name, math.inf):
                     raise RuleFileError(f"{source}: rule {k}: {name} {value} out of range")
                 cols[name].append(value)
             for name in ("q", "e"):
@@ -93,7 +101,7 @@ def from_dict(data, source: str = "rule set") -> RuleSet:
         view_mask=ints["view_mask"], view_values=ints["view_values"],
         command_mask=ints["command_mask"], command_values=ints["command_values"],
         q=np.array(cols["q"]), e=np.array(cols["e"]), i=ints["i"], updates=ints["updates"],
-        ids=ints["id"], n_initial=n_initial, next_id=next_id,
+        ids=ints["id"], n_initial=n_initial, next_id=next_id, features=features,
     )  # fmt: skip
 
 

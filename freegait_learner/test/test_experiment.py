@@ -11,7 +11,7 @@ from freegait_learner.diagram import fig2_offsets
 from freegait_learner.diagram import main as diagram_main
 from freegait_learner.experiment import SCENARIOS, Trace, learn, run
 from freegait_learner.learned import Greedy
-from freegait_learner.partial_rules import ACTIONS
+from freegait_learner.partial_rules import ACTIONS, PartialRuleParams
 from freegait_msgs.robot import is_stable
 from freegait_sim.hexapod import Hexapod
 
@@ -154,13 +154,21 @@ def test_benchmark_rows_at_the_rule_cap():
     from freegait_learner import benchmark
 
     rows = benchmark.measure(slices=1100, warmup=1000, repeats=1, seed=0, mu=400)
-    assert [r["name"] for r in rows] == ["ccn (hand-coded)", "partial_rules", "q_learning"]
-    partial, q = rows[1], rows[2]
-    assert partial["rules"] == 400  # mu, reached within the warm-up
-    assert partial["bytes"] == 400 * 9 * 8  # nine 8-byte columns a rule
-    assert q["rules"] is None and q["bytes"] == 4096 * 18 * 8
+    names = [f"{agent}, {kind} features" for agent in ("partial_rules", "q_learning")
+             for kind in ("paper", "margins")]  # fmt: skip
+    assert [r["name"] for r in rows] == ["ccn (hand-coded)", *names]
+    by = dict(zip(names, rows[1:], strict=True))
+    for kind in ("paper", "margins"):
+        partial, q = by[f"partial_rules, {kind} features"], by[f"q_learning, {kind} features"]
+        assert partial["rules"] == 400  # mu, reached within the warm-up
+        assert partial["bytes"] == 400 * 9 * 8  # nine 8-byte columns a rule
+        assert q["rules"] is None and q["bytes"] % (18 * 8) == 0  # a row of 18 for each met
+    met = {
+        kind: by[f"q_learning, {kind} features"]["bytes"] // 144 for kind in ("paper", "margins")
+    }
+    assert 0 < met["paper"] < met["margins"] <= 1100  # finer situations: more of them met
     line = benchmark.table(rows, 0.1)[3]
-    assert line.startswith("| partial_rules |") and line.endswith("| 400 | 28.1 |")
+    assert line.startswith("| partial_rules, paper features |") and line.endswith("| 400 | 28.1 |")
 
 
 def test_diagnosis_breaks_down_what_the_run_did():
@@ -215,6 +223,7 @@ def test_the_tripod_is_a_policy_of_the_12_features_and_departures_from_it_are_co
 
     class LiftsFourAndFive:  # a "learner" whose greedy action is always legs 4 and 5 up
         action = int(np.flatnonzero(ACTIONS == 0b011000)[0])
+        params = PartialRuleParams()  # its features: the paper's
 
         def greedy(self, situation):
             return self.action

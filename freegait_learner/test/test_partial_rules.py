@@ -15,6 +15,8 @@ from freegait_learner.partial_rules import (
     describe,
     evaluate,
     features,
+    margin_features,
+    situation,
     up_list,
     valid,
     winners,
@@ -114,12 +116,12 @@ def walk(learner, slices, seed=0, mu=None):
     hexapod = Hexapod(SCENARIOS["headings"])
     state, _ = hexapod.reset(seed=seed)
     act_rng, learn_rng = np.random.default_rng([seed, 1]), np.random.default_rng([seed, 2])
-    situation = features(state.lifted, state.rear_margin)
+    s = situation(learner.params.features, state.lifted, state.rear_margin)
     for _ in range(slices):
-        action = learner.act(situation, act_rng)
+        action = learner.act(s, act_rng)
         state, reward, *_ = hexapod.step(up_list(ACTIONS[action]))
-        situation = features(state.lifted, state.rear_margin)
-        learner.learn(reward, situation, learn_rng)
+        s = situation(learner.params.features, state.lifted, state.rear_margin)
+        learner.learn(reward, s, learn_rng)
         yield learner
 
 
@@ -283,8 +285,9 @@ def test_q_learning_update_by_hand():
     action = learner.act(5, np.random.default_rng(0))
     learner.learn(0.04, 9, np.random.default_rng(0))
     # q = 0.2 + 0.1 * (0.04 + 0.5 * 0.2 - 0.2) = 0.194
-    assert learner.q[5, action] == pytest.approx(0.194)
-    assert np.count_nonzero(learner.q != 0.2) == 1
+    assert learner.q[5][action] == pytest.approx(0.194)
+    table = np.array([learner.values(s) for s in range(4096)])
+    assert np.count_nonzero(table != 0.2) == 1
 
 
 def test_q_learning_n_step_update_by_hand():
@@ -293,12 +296,12 @@ def test_q_learning_n_step_update_by_hand():
     rng = np.random.default_rng(0)
     first = learner.act(5, rng)
     learner.learn(0.04, 9, rng)
-    assert np.all(learner.q == 0.2)  # slice 0 waits for slice 1's reward
+    assert all(np.all(row == 0.2) for row in learner.q.values())  # slice 0 waits for slice 1
     learner.act(9, rng)
     learner.learn(0.02, 7, rng)
     # q = 0.2 + 0.1 * (0.04 + 0.5 * 0.02 + 0.25 * 0.2 - 0.2) = 0.19
-    assert learner.q[5, first] == pytest.approx(0.19)
-    assert np.count_nonzero(learner.q != 0.2) == 1
+    assert learner.q[5][first] == pytest.approx(0.19)
+    assert sum(np.count_nonzero(row != 0.2) for row in learner.q.values()) == 1
 
 
 def at(t: int):
@@ -377,3 +380,60 @@ def test_learned_strategy_ignores_stale_rules_and_reports_gaps():
     )
     # a new run keeps the rules, and waits for the snapshot of its first slice
     assert strategy.new_run() is strategy and not strategy.ready(0)
+
+
+def test_margin_features_by_hand():
+    lifted = [False, True, False, False, False, False]
+    margins = [0.005, 0.02, 0.03, 0.0, 0.01, 0.024]
+    s = margin_features(lifted, margins)
+    assert s & 0xFFF == features(lifted, margins)  # the paper's 12 bits first
+    # per leg: below 10 mm, below 25 mm (10 mm itself is not below 10 mm)
+    below = [(1, 1), (0, 1), (0, 0), (1, 1), (0, 1), (0, 1)]
+    assert [(s >> (12 + 2 * leg) & 1, s >> (13 + 2 * leg) & 1) for leg in range(6)] == below
+    assert s >> 24 == 0
+    with pytest.raises(ValueError, match="features must be one of"):
+        PartialRuleParams(features="feet")
+
+
+def test_rules_on_the_margins_features_are_kept_with_their_set_and_refused_by_another(tmp_path):
+    learner = PartialRuleLearner(PartialRuleParams(mu=200, features="margins"))
+    assert learner.rules.n_initial == 1 + 2 * 24 + 12
+    for _ in walk(learner, 600):
+        pass
+    margin_rules = np.flatnonzero(learner.rules.view_mask >> 12)
+    assert len(margin_rules) > 48  # more than the initial one-literal views: created on them
+    assert "margin" in describe(learner.rules, int(margin_rules[-1]))
+    path = tmp_path / "rules.yaml"
+    rulefile.save(learner.rules, path)
+    loaded = rulefile.load(path)
+    assert loaded.features == "margins"
+    assert np.array_equal(loaded.view_mask, learner.rules.view_mask)
+    with pytest.raises(ValueError, match="rules learned on the 'margins' features"):
+        PartialRuleLearner(PartialRuleParams(), loaded)
+    data = rulefile.to_dict(loaded)
+    data["features"] = "paper"
+    with pytest.raises(rulefile.RuleFileError, match="view_mask .* out of range"):
+        rulefile.from_dict(data)
+    data = rulefile.to_dict(three_rules())
+    del data["features"]  # a file from before the key: the paper's
+    assert rulefile.from_dict(data).features == "paper"
+
+
+def test_the_learned_strategy_acts_on_the_features_the_rules_were_learned_on():
+    from freegait_learner.conversions import rule_set_msg
+    from freegait_learner.learned import Learned
+
+    learner = PartialRuleLearner(PartialRuleParams(mu=200, features="margins"))
+    for _ in walk(learner, 300):
+        pass
+    strategy = Learned(seed=3)
+    assert strategy.on_rules(rule_set_msg(learner.rules, learner.params, 7, at(1)))
+    assert strategy.mirror.params.features == "margins"
+    hexapod = Hexapod(SCENARIOS["headings"])
+    state, _ = hexapod.reset(seed=4)
+    rng = np.random.default_rng([3, 1])
+    for k in range(50):
+        up = strategy.decide(k, state.lifted, state.rear_margin).up
+        s = margin_features(state.lifted, state.rear_margin)
+        assert up == up_list(ACTIONS[evaluate(learner.rules, s, learner.params, rng).action])
+        state, *_ = hexapod.step(up)

@@ -9,12 +9,15 @@ bool snapshot             # true: rules is the whole set (removed_ids empty); fa
 # action that contains the command returns on average q[k]. Features (bit b of the view masks):
 #   bit 2*(leg-1)     : the leg is lifted
 #   bit 2*(leg-1) + 1 : the leg is nearer to its rear border than its clockwise neighbour
+#   features "margins" only: bit 12 + 2*(leg-1) + j: the leg's rear margin is below 10 mm (j = 0)
+#   or 25 mm (j = 1)
 # Elementary actions (bit leg-1 of the command masks): leg up (1) or down (0) for the slice.
 # Arrays rather than one message per rule: a sequence of numbers is copied in one go, a message per
 # rule is built and read field by field in Python (most of the learning graph's time; README).
 uint32[] ids              # identifier, unique within a rule set, stable while the rule lives
-uint16[] view_mask        # which of the 12 features the view tests
-uint16[] view_values      # required feature values (only bits set in view_mask matter)
+string features           # the feature set the views test: paper (12 bits) or margins (24)
+uint32[] view_mask        # which features the view tests
+uint32[] view_values      # required feature values (only bits set in view_mask matter)
 uint8[] command_mask      # which legs the command sets
 uint8[] command_values    # 1 = up, 0 = down (only bits set in command_mask matter)
 float64[] q               # value: predicted return of actions in accordance with the rule [m]

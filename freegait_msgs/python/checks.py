@@ -29,7 +29,9 @@ SLICE_WINDOW = 1000
 """A message for a slice more than this many slices ahead of the newest leg states is dropped: the
 robot publishes its state before anything of the slice."""
 
-FEATURE_BITS, LEG_BITS = 12, 6
+FEATURE_BITS = {"paper": 12, "margins": 24}
+"""The learner's feature sets by name (RuleSet.features) and how many bits each has."""
+LEG_BITS = 6
 RULE_FIELDS = (
     "view_mask", "view_values", "command_mask", "command_values", "q", "e", "confidence_index",
     "updates",
@@ -96,11 +98,14 @@ def rule_set(msg) -> str | None:
     ids = np.asarray(msg.ids)
     if len(np.unique(ids)) != n:
         return "duplicate rule ids"
+    if msg.features not in FEATURE_BITS:
+        return f"unknown features {msg.features[:32]!r}"
+    width = FEATURE_BITS[msg.features]
     view_mask, view_values = np.asarray(msg.view_mask), np.asarray(msg.view_values)
     command_mask, command_values = np.asarray(msg.command_mask), np.asarray(msg.command_values)
     q, e = np.asarray(msg.q), np.asarray(msg.e)
     for bad, what in (
-        ((view_mask >> FEATURE_BITS) | (command_mask >> LEG_BITS), "mask bits beyond its field"),
+        ((view_mask >> width) | (command_mask >> LEG_BITS), "mask bits beyond its field"),
         ((view_values & ~view_mask) | (command_values & ~command_mask), "values outside its mask"),
         (~(np.isfinite(q) & np.isfinite(e) & (e >= 0.0)), "q or e not finite, or e negative"),
         (np.asarray(msg.confidence_index) < 0, "negative confidence index"),
