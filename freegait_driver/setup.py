@@ -25,6 +25,9 @@ setup(
             "driver_node = freegait_driver.start:driver_node",
         ],
         # hardware implementations, by name (the driver node's `hardware` parameter)
-        "freegait_driver.hardware": ["sim = freegait_driver.sim_hardware:SimHardware"],
+        "freegait_driver.hardware": [
+            "sim = freegait_driver.sim_hardware:SimHardware",
+            "mujoco = freegait_driver.mujoco_hardware:MujocoHardware",
+        ],
     },
 )

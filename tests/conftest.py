@@ -184,7 +184,9 @@ class Driver(Node):
         for status in msg.status:
             self.diagnostics[status.name] = status
             if status.name == SIM_DIAGNOSTICS:
-                self.counters = {kv.key: int(kv.value) for kv in status.values}
+                self.counters = {
+                    kv.key: int(kv.value) for kv in status.values if kv.value.isdigit()
+                }
 
     def on_terrain(self, msg):
         self.terrain = msg

@@ -31,10 +31,18 @@ def failed(results) -> list[str]:
 
 
 @pytest.mark.parametrize(
-    ("package", "executable"), [("freegait_sim", "sim_node"), ("freegait_driver", "driver_node")]
+    ("package", "executable", "params"),
+    [
+        ("freegait_sim", "sim_node", []),
+        ("freegait_driver", "driver_node", []),
+        ("freegait_driver", "driver_node", ["-p", "hardware:=mujoco"]),  # the physical body
+    ],
+    ids=["sim", "driver", "driver-mujoco"],
 )
-def test_the_robot_nodes_pass_the_suite(domain_id, package, executable):
-    robot = start(package, executable, "--ros-args", "-r", "__ns:=/robot1", domain=domain_id)
+def test_the_robot_nodes_pass_the_suite(domain_id, package, executable, params):
+    robot = start(
+        package, executable, "--ros-args", "-r", "__ns:=/robot1", *params, domain=domain_id
+    )
     try:
         results = conformance.run_suite("/robot1", domain_id, timeout=20.0)
     finally:

@@ -70,6 +70,6 @@ def test_a_missing_endpoint_is_seen(graph):
 
 
 def test_every_executable_of_the_graph_files_has_a_kind():
-    for name in ("graph.yaml", "graph_learning.yaml", "graph_fleet.yaml"):
+    for name in sorted(p.name for p in CONFIG.glob("graph*.yaml")):
         for node in yaml.safe_load((CONFIG / name).read_text())["nodes"]:
             assert node["executable"] in contract.EXECUTABLES, (name, node["executable"])

@@ -19,6 +19,7 @@ CORE_MODULES = [
     "freegait_learner.qlearning",
     "freegait_learner.rulefile",
     "freegait_driver.mujoco_body",
+    "freegait_driver.mujoco_hardware",
 ]
 
 

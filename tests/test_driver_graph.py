@@ -58,3 +58,38 @@ def test_the_driver_runs_the_graph_in_place_of_the_sim(graph, tmp_path, graph_fi
     assert all(is_stable(s.lifted) for s in watch.states.values())
     assert all(is_stable(r.executed) for r in watch.rewards.values())
     assert bool(learned) == learning  # the learner learned the driver's slices
+
+
+@pytest.mark.parametrize(
+    ("graph_file", "of"),
+    [("graph_mujoco.yaml", "graph.yaml"), ("graph_learning_mujoco.yaml", "graph_learning.yaml")],
+)
+def test_the_graphs_run_on_the_mujoco_body(graph, graph_file, of):
+    learning = "learning" in graph_file
+    mine, theirs = (
+        [line for line in (CONFIG / name).read_text().splitlines() if line.lstrip()[:1] != "#"]
+        for name in (graph_file, of)
+    )
+    mujoco = DRIVER.replace("driver.yaml", "driver_mujoco.yaml")
+    # the robot's line swapped, the rest as it was (comments aside)
+    assert [mujoco if line == SIM else line for line in theirs] == mine
+    launcher = start_graph(CONFIG / graph_file, CONFIG / "experiment.yaml", domain=graph.domain)
+    learned: list[int] = []
+    try:
+        watch = graph.add(Driver)
+        listener = graph.add(Node, node_name="rules_listener")
+        listener.create_subscription(
+            RuleSet, RULES, lambda m: learned.extend(empty_rule_updates(m)), RULES_QOS
+        )
+        graph.spin_until(
+            lambda: len(watch.rewards) >= 60 and (max(learned, default=0) >= 40 or not learning),
+            timeout=90,
+        )
+    finally:
+        launcher.send_signal(signal.SIGINT)
+        out, _ = launcher.communicate(timeout=60)
+    assert launcher.returncode == 0, out
+    late = [watch.rewards[k] for k in sorted(watch.rewards)[-40:]]
+    assert sum(r.advance for r in late) > 0.1  # it walks the body: 2.5 mm/slice or more
+    assert all(is_stable(r.executed) for r in watch.rewards.values())
+    assert bool(learned) == learning

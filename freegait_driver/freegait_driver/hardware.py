@@ -106,6 +106,12 @@ class Hardware(ABC):
     def set_twist(self, vx: float, vy: float, wz: float) -> None:
         """The walking command, from the next slice on (already checked: finite and bounded)."""
 
+    def status(self) -> dict[str, float | int]:
+        """Figures of the hardware's own for the driver's diagnostics, by name (none by default;
+        the MuJoCo body's: falls, stability margin, tilt, slip). A ``falls`` above 0 makes the
+        robot's status WARN."""
+        return {}
+
     @abstractmethod
     def emergency_stop(self) -> None:
         """Stop every motion now and hold the posture (the driver calls it when a reading breaks

@@ -134,8 +134,9 @@ class DriverRobot:
         return self._yaw
 
     @property
-    def counters(self) -> dict[str, int]:
-        return dict(self._counters)
+    def counters(self) -> dict[str, int | float]:
+        """The interlock's counters and the hardware's own figures (``Hardware.status``)."""
+        return dict(self._counters) | self.hardware.status()
 
     # -- internals ----------------------------------------------------------------------------
 

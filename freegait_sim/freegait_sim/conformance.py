@@ -99,7 +99,10 @@ class Checker(Node):
     def on_diag(self, msg: DiagnosticArray) -> None:
         for status in msg.status:
             if status.name.endswith(contract.ROBOT_STATUS):
-                self.counters = {kv.key: int(kv.value) for kv in status.values}
+                # the interlock's counters; a physical robot adds figures of its own (floats)
+                self.counters = {
+                    kv.key: int(kv.value) for kv in status.values if kv.value.isdigit()
+                }
 
 
 class Suite:
@@ -237,7 +240,7 @@ class Suite:
         got = self.spin_until(lambda: current in n.rewards and current + 1 in n.states)
         reward = n.rewards.get(current)
         refused = got and reward.held and reward.advance == 0.0 and not any(reward.executed)
-        refused &= list(n.states[current + 1].lifted) == lifted
+        refused = refused and list(n.states[current + 1].lifted) == lifted
         self.spin_until(
             lambda: n.counters.get("rejected_unstable", 0) > before.get("rejected_unstable", 0),
         )

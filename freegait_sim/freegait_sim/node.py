@@ -196,12 +196,15 @@ class RobotNode(Node):
         self.publish_diagnostics()
 
     def publish_diagnostics(self) -> None:
-        """The interlock counters, WARN once any input was refused or dropped."""
+        """The interlock counters (and a physical robot's own figures), WARN once any input was
+        refused or dropped, or the robot fell."""
         counters = self.robot.counters | self.refused | self.inputs.counts
         refused = sum(counters[k] for k in ("rejected_unstable", "wrong_slice", "bad_cmd_vel"))
         refused += sum(self.inputs.counts.values())
         counters["slice"] = self.states_msg.slice
         problems = [f"{refused} inputs refused"] if refused else []
+        if counters.get("falls"):
+            problems.append(f"{counters['falls']} falls")
         self.pub_diag.publish(diagnostics(self, self.diagnostic_name, counters, problems))
 
 

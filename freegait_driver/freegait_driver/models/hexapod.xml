@@ -15,9 +15,13 @@
 
   Masses (our choice, sized like a small servo-driven research hexapod): a 0.8 kg body (frame,
   battery, electronics) and one servo-class 55 g mass per leg segment, 1.82 kg in all. The joints
-  carry a servo's reflected rotor inertia (armature 0.005 kg m^2) and friction (damping 0.05 N m s);
-  each is driven by a position actuator, stiffness 20 N m / rad, torque limited to 1.5 N m (the
-  stall torque of a Dynamixel AX-12A class servo, 1.5 N m at 12 V, from its data sheet).
+  carry a servo's reflected rotor inertia (armature 0.005 kg m^2); each is driven by a position
+  actuator, stiffness 20 N m / rad, torque limited to 1.5 N m (the stall torque of a Dynamixel
+  AX-12A class servo, 1.5 N m at 12 V, from its data sheet), with the damping of a servo's
+  position loop, 0.6 N m s / rad (our choice: about critical, 2 sqrt(20 * 0.005) = 0.63; with a
+  bare friction of 0.05 the legs rang at 10 Hz and a landing foot bounced the body off its feet).
+  The feet's contacts are stiffer than MuJoCo's default (solref time constant 0.004 s, twice the
+  timestep, against 0.02 s: a foot of 5 g under a tripod's load sank 2-3 mm into the floor).
   Only the feet and the body touch the floor (a body touching it is a fall); the legs' links
   collide with nothing.
 -->
@@ -26,7 +30,7 @@
   <option timestep="0.002" integrator="implicitfast"/>
 
   <default>
-    <joint type="hinge" armature="0.005" damping="0.05"/>
+    <joint type="hinge" armature="0.005" damping="0.6"/>
     <position kp="20" forcerange="-1.5 1.5" inheritrange="1"/>
     <default class="coxa">
       <joint axis="0 0 1" range="-60 60"/>
@@ -42,7 +46,7 @@
     </default>
     <default class="foot">
       <!-- sliding friction 1.0 (rubber foot pads on a floor) -->
-      <geom type="sphere" size="0.006" mass="0.005" contype="1" conaffinity="0"
+      <geom type="sphere" size="0.006" mass="0.005" contype="1" conaffinity="0" solref="0.004 1"
             friction="1.0 0.005 0.0001" rgba="0.1 0.1 0.1 1"/>
     </default>
   </default>

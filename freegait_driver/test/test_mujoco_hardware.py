@@ -1,0 +1,105 @@
+"""The hardware interface on the MuJoCo body: the driver's robot walks it, the measured advance
+follows the plan, safety is measured (a fall is counted, a body tipped onto two feet stops the
+driver), and its parameters are in driver_mujoco.yaml."""
+
+import dataclasses
+import math
+from pathlib import Path
+
+import numpy as np
+import pytest
+import yaml
+
+from freegait_driver.mujoco_hardware import MujocoHardware, MujocoHardwareParams, smooth
+from freegait_driver.node import DriverConfig, implementations
+from freegait_driver.robot import DriverRobot
+from freegait_msgs.robot import TRIPODS, is_stable
+from freegait_sim.hexapod import HexapodParams
+
+PKG = Path(__file__).resolve().parent.parent
+HEADINGS = {"initial_posture": "random", "heading_mean_slices": 20.0}
+"""The paper's random-heading scenario (freegait_learner.experiment.SCENARIOS["headings"])."""
+
+
+def tripod_walk(robot: DriverRobot, slices: int) -> tuple[list[float], list[float]]:
+    """The tripod of the lifted legs (the one whose legs are down lifts), for ``slices``
+    slices: the measured and the unblocked advance of each."""
+    measured, unblocked = [], []
+    for _ in range(slices):
+        lifted = robot.observe().lifted
+        up = TRIPODS[1] if lifted[[leg - 1 for leg in TRIPODS[0]]].any() else TRIPODS[0]
+        mask = np.zeros(6, dtype=bool)
+        mask[[leg - 1 for leg in up]] = True
+        _, advance, _, _, info = robot.step(mask)
+        measured.append(advance)
+        unblocked.append(info["unblocked_advance"])
+    return measured, unblocked
+
+
+def test_minimum_jerk_starts_and_stops_at_rest():
+    assert smooth(0.0) == 0.0 and smooth(1.0) == 1.0 and smooth(0.5) == pytest.approx(0.5)
+    h = 1e-6
+    for tau in (0.0, 1.0):  # zero speed at both ends
+        assert (smooth(tau + h) - smooth(tau - h)) / (2 * h) == pytest.approx(0.0, abs=1e-5)
+    assert smooth(-1.0) == 0.0 and smooth(2.0) == 1.0
+
+
+def test_the_tripod_walks_the_body_on_random_headings_and_follows_the_plan():
+    hardware = MujocoHardware(MujocoHardwareParams(seed=1, **HEADINGS))
+    robot = DriverRobot(hardware)
+    measured, unblocked = tripod_walk(robot, 60)
+    plan = hardware.plan.observe()
+    assert plan.slice == 60
+    motion = hardware.advance()  # plain numbers: a ROS message takes them
+    assert type(motion.advance) is float and type(motion.blocked) is bool
+    assert all(type(v) is float for v in motion.twist)
+    # measured on the body, within 10 % of what the plan's unblocked steps asked for
+    assert 0.035 < np.mean(measured) and abs(np.mean(measured) / np.mean(unblocked) - 1) < 0.1
+    s = hardware.safety
+    assert s.falls == 0 and s.max_tilt < math.radians(2) and s.max_slip < 0.01
+    assert s.min_margin > -math.inf  # three feet or more carried the body at every control step
+    assert robot.counters["falls"] == 0 and "run_min_margin_m" in robot.counters
+    # the feet read from the body are where the plan put them, within 3 mm
+    assert np.abs(hardware.read().feet - plan.feet).max() < 0.003
+    assert is_stable(~hardware.read().contact)
+
+
+def test_a_slice_too_fast_for_the_body_tips_it_and_it_falls_short_of_the_plan():
+    # stopping at every slice, 0.3 s slices decelerate the body by about a third of g: it rocks
+    # onto two feet within slices, and walks far less than the plan
+    hardware = MujocoHardware(MujocoHardwareParams(seed=1, slice_duration=0.3, **HEADINGS))
+    measured, _ = tripod_walk(DriverRobot(hardware), 60)
+    assert hardware.safety.min_margin == -math.inf
+    assert np.mean(measured) < 0.025  # against more than 0.035 at the default 1 s
+
+
+def test_a_fall_is_counted_and_emergency_stop_holds_the_joints():
+    hardware = MujocoHardware(MujocoHardwareParams())
+    assert hardware.safety.falls == 0
+    # the body knocked over, 60 deg about its x axis, 4 cm up (the legs' control goes on)
+    data, roll = hardware.body.data, math.radians(60)
+    data.qpos[2] += 0.04
+    data.qpos[3:7] = (math.cos(roll / 2), math.sin(roll / 2), 0.0, 0.0)
+    hardware._run(0.5, lambda tau: hardware.targets)
+    assert hardware.body.tilt() > hardware.params.fall_tilt
+    assert hardware.safety.falls == 1 and hardware.status()["falls"] == 1
+    hardware._run(0.2, lambda tau: hardware.targets)  # still down: the same fall
+    assert hardware.safety.falls == 1
+    hardware.emergency_stop()
+    before = hardware.body.data.qpos[hardware.body.qpos].copy()
+    hardware.body.step(0.2)
+    assert np.abs(hardware.body.data.qpos[hardware.body.qpos] - before).max() < 0.05
+
+
+def test_it_is_installed_as_the_mujoco_hardware_and_its_yaml_has_every_parameter():
+    assert implementations()["mujoco"] is MujocoHardware
+    text = (PKG / "config" / "driver_mujoco.yaml").read_text()
+    params = yaml.safe_load(text)["/**/freegait_driver"]["ros__parameters"]
+    fields = [*dataclasses.fields(DriverConfig), *dataclasses.fields(MujocoHardwareParams)]
+    assert set(params) == {f.name for f in fields}
+    for f in fields:
+        expected = "mujoco" if f.name == "hardware" else f.default
+        assert params[f.name] == expected and type(params[f.name]) is type(expected), f.name
+        assert f.metadata["doc"] in text, f.name
+    # the plan is the kinematic sim's
+    assert {f.name for f in dataclasses.fields(HexapodParams)} <= set(params)
