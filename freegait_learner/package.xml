@@ -11,6 +11,7 @@
   <!-- the learner trains against the simulator core and extends the gait strategies -->
   <exec_depend>freegait_sim</exec_depend>
   <exec_depend>freegait_gait</exec_depend>
+  <exec_depend>freegait_driver</exec_depend>
   <exec_depend>python3-numpy</exec_depend>
   <exec_depend>python3-matplotlib</exec_depend>
   <exec_depend>python3-yaml</exec_depend>

@@ -30,6 +30,7 @@ setup(
             "bag_plot = freegait_learner.bag_plot:main",
             "diagnose = freegait_learner.diagnose:main",
             "baselines = freegait_learner.baselines:main",
+            "physics = freegait_learner.physics:main",
         ],
         # the gait node's `learned` strategy (freegait_gait finds it without depending on us)
         "freegait_gait.strategies": ["learned = freegait_learner.learned:Learned"],

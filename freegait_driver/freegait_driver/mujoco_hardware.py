@@ -26,13 +26,14 @@ from __future__ import annotations
 
 import math
 from collections.abc import Callable
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 
 import mujoco
 import numpy as np
 
 from freegait_driver.hardware import Hardware, Motion, Reading
 from freegait_driver.mujoco_body import STAND_HEIGHT, Body
+from freegait_driver.robot import DriverRobot
 from freegait_driver.sim_hardware import SimHardwareParams
 from freegait_msgs.params import param
 from freegait_sim.hexapod import Hexapod
@@ -133,6 +134,7 @@ class MujocoHardware(Hardware):
         self._start = self._pose()
         self._heading = 0.0
         self._cut = 0.0  # the plan's unblocked advance minus its advance [m]
+        self.planned = 0.0  # the plan's advance of the last slice [m]
         self._in_slice = False  # land or lift began the slice under way
 
     def _begin(self) -> None:
@@ -210,6 +212,7 @@ class MujocoHardware(Hardware):
         self._start, self._heading = self._pose(), self.plan.observe().heading
         _, advance, _, _, info = self.plan.lift(legs)
         self._cut = float(info["unblocked_advance"] - advance)
+        self.planned = float(advance)  # the kinematic model's advance for the same command
         swing = np.zeros(6, dtype=bool)
         swing[[leg - 1 for leg in legs]] = True
         start, end = self.targets.copy(), self._planned()
@@ -244,3 +247,29 @@ class MujocoHardware(Hardware):
     def emergency_stop(self) -> None:
         """Hold every joint where it is."""
         self.body.data.ctrl[:] = self.body.data.qpos[self.body.qpos]
+
+
+class MujocoRobot:
+    """The driver's robot on the MuJoCo body, with the kinematic ``Hexapod``'s ``reset``, for the
+    in-process harness (``freegait_learner.experiment``: ``--robot mujoco``): each ``reset``
+    builds the body anew, planned from the seed's posture and scenario."""
+
+    def __init__(self, params: MujocoHardwareParams) -> None:
+        self.params = params
+        self.hardware: MujocoHardware | None = None
+        self.robot: DriverRobot | None = None
+
+    def reset(self, seed: int | None = None, options: dict | None = None):
+        if options:
+            raise ValueError(f"the MuJoCo body starts from its seed's posture, not {options}")
+        seed = self.params.seed if seed is None else seed
+        self.hardware = MujocoHardware(replace(self.params, seed=seed))
+        self.robot = DriverRobot(self.hardware)
+        return self.robot.observe(), {}
+
+    def step(self, up):
+        return self.robot.step(up)
+
+    @property
+    def position(self) -> np.ndarray:
+        return self.robot.position

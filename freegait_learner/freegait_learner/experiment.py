@@ -12,6 +12,7 @@ from dataclasses import dataclass, fields, replace
 
 import numpy as np
 
+from freegait_driver.mujoco_hardware import MujocoHardwareParams, MujocoRobot
 from freegait_gait.rules import ccn, relations
 from freegait_gait.strategies import STRATEGIES, Decision
 from freegait_learner.partial_rules import (
@@ -104,6 +105,22 @@ class Lookahead:
         # the rollout strategy follows the real robot, so that what it remembers is its own
         self.rollout.decide(slice_, lifted, rear_margin)
         return Decision(up=up, relations=relations(rear_margin), virtual="", allowed=up)
+
+
+ROBOTS = ("kinematic", "mujoco")
+"""What the harness can walk: the kinematic model (SPEC §1), or the MuJoCo body behind the
+driver's robot (freegait_driver.mujoco_hardware), planned by the kinematic model."""
+
+
+def make_robot(kind: str, params: HexapodParams) -> Hexapod | MujocoRobot:
+    """A robot of ``kind`` (``ROBOTS``) on the scenario ``params``; the body's own parameters
+    are its defaults."""
+    if kind == "kinematic":
+        return Hexapod(params)
+    if kind == "mujoco":
+        plan = {f.name: getattr(params, f.name) for f in fields(params)}
+        return MujocoRobot(MujocoHardwareParams(**plan))
+    raise ValueError(f"robot must be one of {ROBOTS}, not {kind!r}")
 
 
 def fork_advance(hexapod: Hexapod, up: list[bool], strategy, slices: int) -> float:
@@ -213,6 +230,7 @@ def learn(
     episode: int = 0,
     watch=None,
     behaviour=None,
+    robot: str = "kinematic",
     **agent_params,
 ) -> LearningRun:
     """Learn online from scratch for ``slices`` slices.
@@ -225,9 +243,9 @@ def learn(
     action, reward, info)`` once the slice ran, before the learner learns from it, and
     ``watch.learned(k, learner)`` after. ``behaviour(k, learner, situation, rng)``, if given,
     chooses each executed action instead of the learner's ``act`` (the learner observes it and
-    learns from it as its own: a teacher, or greedy acting). ``agent_params`` override the
-    agent's defaults."""
-    hexapod = Hexapod(params)
+    learns from it as its own: a teacher, or greedy acting). ``robot``: which robot it learns on
+    (``ROBOTS``). ``agent_params`` override the agent's defaults."""
+    hexapod = make_robot(robot, params)
     options = None if feet_offsets is None else {"feet_offsets": feet_offsets}
     learner_cls, params_cls = LEARNERS[agent]
     learner = learner_cls(params_cls(**agent_params))

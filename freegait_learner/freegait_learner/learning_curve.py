@@ -25,9 +25,11 @@ from freegait_learner import rulefile
 from freegait_learner.compare import measure
 from freegait_learner.experiment import (
     LEARNERS,
+    ROBOTS,
     agent_override,
     agent_params,
     learn,
+    make_robot,
     run,
     scenario_params,
 )
@@ -52,20 +54,24 @@ def first_reach(curve: np.ndarray, level: float) -> int | None:
 def _learn(job):
     """Rewards of the run [m], its share of blocked slices in the last quarter, and the mean
     advance of the deployed gait [m]."""
-    agent, scenario, seed, slices, overrides, save = job
-    trained = learn(agent, scenario, seed, slices, **overrides)
+    agent, scenario, seed, slices, overrides, save, robot = job
+    trained = learn(agent, scenario, seed, slices, robot=robot, **overrides)
     if save:
         rulefile.save(trained.learner.rules, save)
-    deployed = run(Greedy(trained.learner), scenario, seed + UNSEEN, slices // 4)
+    body = make_robot(robot, scenario)
+    deployed = run(Greedy(trained.learner), scenario, seed + UNSEEN, slices // 4, hexapod=body)
     return trained.rewards, trained.blocked[-slices // 4 :].mean(), deployed.advance.mean()
 
 
 def _hand(job):
     """A hand-coded strategy on one seed: its rewards over the run [m] and its advance on the
     unseen robot over a quarter of the run [m]."""
-    strategy, scenario, seed, slices = job
-    rewards = run(strategy, scenario, seed, slices).advance
-    return rewards, run(strategy, scenario, seed + UNSEEN, slices // 4).advance.mean()
+    strategy, scenario, seed, slices, robot = job
+    rewards = run(strategy, scenario, seed, slices, hexapod=make_robot(robot, scenario)).advance
+    unseen = run(
+        strategy, scenario, seed + UNSEEN, slices // 4, hexapod=make_robot(robot, scenario)
+    )
+    return rewards, unseen.advance.mean()
 
 
 def _by_name(results: list, names) -> dict[str, list]:
@@ -120,7 +126,16 @@ def main(argv: list[str] | None = None) -> int:
         metavar="PATH",
         help="write the partial rules learned on the first seed to this rule file (top_rules)",
     )
+    parser.add_argument(
+        "--robot",
+        choices=ROBOTS,
+        default="kinematic",
+        help="what every run walks: the kinematic model, or the MuJoCo body (learned on it, "
+        "deployed on it; no lookahead: it needs the kinematic model)",
+    )
     args = parser.parse_args(argv)
+    if args.robot != "kinematic" and args.lookahead_slices:
+        parser.error("the lookahead runs on the kinematic model only: --lookahead-slices 0")
     seeds = range(args.first_seed, args.first_seed + args.seeds)
     scenario = scenario_params("headings", args.workspace_shape)
     try:
@@ -129,10 +144,13 @@ def main(argv: list[str] | None = None) -> int:
         parser.error(str(err))
     jobs = [
         (agent, scenario, seed, args.slices, agent_params(agent, overrides),
-         args.save_rules if agent == "partial_rules" and seed == seeds.start else None)
+         args.save_rules if agent == "partial_rules" and seed == seeds.start else None,
+         args.robot)
         for agent, seed in product(args.agents, seeds)
     ]  # fmt: skip
-    hand_jobs = [(s, scenario, seed, args.slices) for s, seed in product(HAND_CODED, seeds)]
+    hand_jobs = [
+        (s, scenario, seed, args.slices, args.robot) for s, seed in product(HAND_CODED, seeds)
+    ]
     with ProcessPoolExecutor(args.jobs) as pool:
         runs = list(pool.map(_learn, jobs))
         hand_runs = list(pool.map(_hand, hand_jobs))
@@ -150,7 +168,8 @@ def main(argv: list[str] | None = None) -> int:
         )["advance"]
     quarter = slice(-(args.slices // 4), None)
     changed = ", ".join(args.set) or "none"
-    print(f"headings scenario, {scenario.workspace_shape} workspaces, seeds {seeds.start}-"
+    print(f"headings scenario on the {args.robot} robot, {scenario.workspace_shape} workspaces, "
+          f"seeds {seeds.start}-"
           f"{seeds.stop - 1} x {args.slices} slices, window {args.window}, agents' defaults "
           f"except: {changed}\n")  # fmt: skip
     print("| strategy | advance, last quarter [mm/slice] | blocked slices, last quarter "

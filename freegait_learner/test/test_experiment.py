@@ -276,3 +276,28 @@ def test_a_teacher_acts_while_the_learner_learns_then_the_learner_acts_greedily(
     assert np.array_equal(taught.rewards[:200], run("tripod", params, 0, 200).advance)
     assert taught.learner.rules.updates[0] == 300  # it learned from every slice
     assert acting(250, taught.learner, 0, None) == taught.learner.greedy(0)  # no rng drawn
+
+
+def test_the_harness_walks_and_learns_on_the_mujoco_body(capsys):
+    from freegait_learner.experiment import make_robot
+    from freegait_learner.physics import main as physics_main
+
+    params = SCENARIOS["headings"]
+    body = run("tripod", params, 2, 12, hexapod=make_robot("mujoco", params))
+    plan = run("tripod", params, 2, 12)
+    # the same commands on both; the body's advance is measured, near the kinematic model's
+    assert np.array_equal(body.up, plan.up)
+    assert not np.array_equal(body.advance, plan.advance)
+    assert abs(body.advance.mean() / plan.advance.mean() - 1) < 0.15
+    trained = learn("partial_rules", params, 2, 30, robot="mujoco", mu=100)
+    assert len(trained.rewards) == 30 and np.all(trained.rewards >= 0)
+    assert trained.learner.rules.updates[0] == 30  # it learned from every slice on the body
+    with pytest.raises(ValueError, match="robot must be one of"):
+        make_robot("wooden", params)
+    assert physics_main(["--seeds", "1", "--slices", "6", "--strategies", "tripod",
+                         "--scenarios", "headings", "--jobs", "1"]) == 0  # fmt: skip
+    out = capsys.readouterr().out
+    cells = next(line for line in out.splitlines() if line.startswith("| headings | tripod"))
+    cells = [c.strip() for c in cells.strip("|").split("|")]
+    assert float(cells[2].split()[0]) > 20 and cells[6] == "0" and cells[7] == "0 of 1"
+    assert "the kinematic model" in out.splitlines()[-1]

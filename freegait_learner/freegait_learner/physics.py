@@ -1,0 +1,140 @@
+"""physics: the gaits on the MuJoCo body (freegait_driver.mujoco_hardware) against the kinematic
+model they were designed on, over seeds.
+
+    physics [--strategies basic ccn tripod learned] [--rules out/rules.json]
+            [--scenarios headings scarce] [--seeds 10] [--slices 300]
+
+Each strategy walks each seed's robot of each scenario on the body (the driver's robot, its
+interlock included) for ``--slices`` slices; ``learned`` is the greedy gait of the rules in
+``--rules`` (learned on the kinematic model, deployed on the body). Per run: the measured advance
+[mm/slice]; falls; whether the driver stopped on a reading that broke the stability rule (the run
+ends there); the smallest static stability margin and the largest foot slip over the run; and the
+kinematic model's advance for the same commands (the plan of each slice), its correlation with
+the measured one slice by slice and the mean error. The last line times the body against the
+kinematic model in the same run (slices per second, in-process, the gait's decision included).
+"""
+
+from __future__ import annotations
+
+import argparse
+import math
+import sys
+import time
+from concurrent.futures import ProcessPoolExecutor
+from itertools import product
+
+import numpy as np
+
+from freegait_driver.robot import UnstableReadingError
+from freegait_gait.strategies import STRATEGIES
+from freegait_learner import rulefile
+from freegait_learner.experiment import SCENARIOS, make_robot
+from freegait_learner.learned import Greedy
+from freegait_learner.partial_rules import PartialRuleLearner, PartialRuleParams
+
+
+def strategy_of(name: str, rules_file: str | None):
+    """A gait strategy by name; ``learned``: the greedy gait of the rules of ``rules_file``."""
+    if name != "learned":
+        return STRATEGIES[name]()
+    rules = rulefile.load(rules_file)
+    return Greedy(PartialRuleLearner(PartialRuleParams(features=rules.features), rules))
+
+
+def walk(name: str, scenario: str, seed: int, slices: int, rules_file: str | None) -> dict:
+    """One run on the body: per-slice measured and planned advance [m], and its safety."""
+    robot = make_robot("mujoco", SCENARIOS[scenario])
+    state, _ = robot.reset(seed=seed)
+    strategy = strategy_of(name, rules_file)
+    measured, planned, stopped = [], [], False
+    start = time.perf_counter()
+    try:
+        for _ in range(slices):
+            up = strategy.decide(state.slice, state.lifted, state.rear_margin).up
+            state, advance, *_ = robot.step(up)
+            measured.append(advance)
+            planned.append(robot.hardware.planned)
+    except UnstableReadingError:
+        stopped = True
+    seconds = time.perf_counter() - start
+    safety = robot.hardware.safety
+    return {
+        "measured": np.array(measured),
+        "planned": np.array(planned),
+        "stopped": stopped,
+        "falls": safety.falls,
+        "margin": safety.min_margin,
+        "slip": safety.max_slip,
+        "seconds": seconds,
+    }
+
+
+def _walk(job) -> dict:
+    return walk(*job)
+
+
+def kinematic_rate(scenario: str, seeds: range, slices: int) -> float:
+    """Slices per second of the kinematic model with ccn, in-process."""
+    start = time.perf_counter()
+    for seed in seeds:
+        robot = make_robot("kinematic", SCENARIOS[scenario])
+        state, _ = robot.reset(seed=seed)
+        strategy = STRATEGIES["ccn"]()
+        for _ in range(slices):
+            state, *_ = robot.step(strategy.decide(state.slice, state.lifted, state.rear_margin).up)
+    return len(seeds) * slices / (time.perf_counter() - start)
+
+
+def row(scenario: str, name: str, runs: list[dict]) -> str:
+    measured = np.array([r["measured"].mean() * 1000 for r in runs])
+    planned = np.array([r["planned"].mean() * 1000 for r in runs])
+    a = np.concatenate([r["measured"] for r in runs]) * 1000
+    b = np.concatenate([r["planned"] for r in runs]) * 1000
+    corr = float(np.corrcoef(a, b)[0, 1]) if a.std() > 0 and b.std() > 0 else math.nan
+    margin = min(r["margin"] for r in runs)
+    return (
+        f"| {scenario} | {name} | {measured.mean():.2f} ± {measured.std():.2f} | "
+        f"{planned.mean():.2f} ± {planned.std():.2f} | {corr:.3f} | {np.mean(a - b):+.2f} | "
+        f"{sum(r['falls'] for r in runs)} | {sum(r['stopped'] for r in runs)} of {len(runs)} | "
+        f"{margin * 1000:.1f} | {max(r['slip'] for r in runs) * 1000:.1f} |"
+    )
+
+
+def main(argv: list[str] | None = None) -> int:
+    parser = argparse.ArgumentParser(prog="physics", description=__doc__.split("\n\n")[0])
+    parser.add_argument("--strategies", nargs="+", default=["basic", "ccn", "tripod"])
+    parser.add_argument("--rules", help="rule file of the learned strategy")
+    parser.add_argument("--scenarios", nargs="+", default=["headings", "scarce"], choices=SCENARIOS)
+    parser.add_argument("--seeds", type=int, default=10)
+    parser.add_argument("--slices", type=int, default=300)
+    parser.add_argument("--jobs", type=int, default=2, help="processes")
+    args = parser.parse_args(argv)
+    if "learned" in args.strategies and not args.rules:
+        parser.error("the learned strategy needs --rules")
+    seeds = range(args.seeds)
+    jobs = list(product(args.scenarios, args.strategies, seeds))
+    with ProcessPoolExecutor(args.jobs) as pool:
+        runs = list(pool.map(_walk, [(n, sc, s, args.slices, args.rules) for sc, n, s in jobs]))
+    by = {}
+    for (scenario, name, _), run in zip(jobs, runs, strict=True):
+        by.setdefault((scenario, name), []).append(run)
+    print(
+        f"MuJoCo body (1 s slices), {args.seeds} seeds x {args.slices} slices per run\n\n"
+        "| scenario | strategy | measured advance [mm/slice] | kinematic model, same commands "
+        "| correlation by slice | mean error [mm] | falls | driver stopped | smallest stability "
+        "margin [mm] | largest slip [mm] |\n| --- | --- | --- | --- | --- | --- | --- | --- | "
+        "--- | --- |"
+    )
+    for (scenario, name), group in by.items():
+        print(row(scenario, name, group))
+    body = sum(len(r["measured"]) for r in runs) / sum(r["seconds"] for r in runs)
+    kinematic = kinematic_rate(args.scenarios[0], range(min(args.seeds, 3)), args.slices)
+    print(
+        f"\nspeed, in-process, one process: the body {body:.1f} slices/s, the kinematic model "
+        f"{kinematic:.0f} slices/s ({kinematic / body:.0f}x)"
+    )
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
