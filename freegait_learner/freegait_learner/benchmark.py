@@ -5,7 +5,9 @@ Time per slice is the marginal cost of the slices after ``--warmup`` (the partia
 holds its cap of mu = 3000 rules by then): a run of ``--slices`` slices minus a run of ``--warmup``
 slices of the same seed, best of ``--repeats``, on the paper's random-heading scenario. It
 includes the simulated robot, as the loop does. Memory is what the agent has learned: the rule
-arrays, or the Q table's rows. Each learner is measured on each feature set (``features``).
+arrays, or the Q table's rows. Each learner is measured on each feature set (``features``). The
+last row is ccn on the MuJoCo body (freegait_driver.mujoco_hardware) instead of the kinematic
+model: its slices after ``--body-warmup`` of ``--body-slices``, best of ``--repeats``.
 """
 
 from __future__ import annotations
@@ -15,7 +17,7 @@ import sys
 import time
 from collections.abc import Callable
 
-from freegait_learner.experiment import LEARNERS, SCENARIOS, agent_params, learn, run
+from freegait_learner.experiment import LEARNERS, SCENARIOS, agent_params, learn, make_robot, run
 from freegait_learner.partial_rules import FEATURES, PartialRuleLearner, RuleSet
 
 
@@ -41,10 +43,17 @@ def learned_bytes(learner) -> tuple[int | None, int]:
     return None, sum(row.nbytes for row in learner.q.values())
 
 
-def measure(slices: int, warmup: int, repeats: int, seed: int, **overrides) -> list[dict]:
+def measure(
+    slices: int,
+    warmup: int,
+    repeats: int,
+    seed: int,
+    body: tuple[int, int] = (60, 20),
+    **overrides,
+) -> list[dict]:
     """One row per gait (each learner on each feature set): ``name``, ``seconds`` per slice,
-    ``rules``, ``bytes`` (None for ccn). ``overrides``: agent parameters
-    (``experiment.agent_params``)."""
+    ``rules``, ``bytes`` (None for ccn); the last, ccn on the MuJoCo body over ``body`` =
+    (slices, warm-up). ``overrides``: agent parameters (``experiment.agent_params``)."""
     scenario = SCENARIOS["headings"]
     seconds, _ = per_slice(lambda n: run("ccn", scenario, seed, n), slices, warmup, repeats)
     rows = [{"name": "ccn (hand-coded)", "seconds": seconds, "rules": None, "bytes": None}]
@@ -59,6 +68,14 @@ def measure(slices: int, warmup: int, repeats: int, seed: int, **overrides) -> l
         rules, size = learned_bytes(result.learner)
         name = f"{agent}, {kind} features"
         rows.append({"name": name, "seconds": seconds, "rules": rules, "bytes": size})
+    seconds, _ = per_slice(
+        lambda n: run("ccn", scenario, seed, n, hexapod=make_robot("mujoco", scenario)),
+        *body,
+        repeats,
+    )
+    rows.append(
+        {"name": "ccn on the MuJoCo body", "seconds": seconds, "rules": None, "bytes": None}
+    )
     return rows
 
 
@@ -85,13 +102,19 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--warmup", type=int, default=6000, help="slices before timing")
     parser.add_argument("--repeats", type=int, default=3)
     parser.add_argument("--seed", type=int, default=0)
+    parser.add_argument("--body-slices", type=int, default=60, help="slices on the MuJoCo body")
+    parser.add_argument("--body-warmup", type=int, default=20, help="of them, before timing")
     parser.add_argument(
         "--period", type=float, default=0.1, help="realtime slice period (sim slice_period) [s]"
     )
     args = parser.parse_args(argv)
     if not 0 < args.warmup < args.slices:
         parser.error("need 0 < --warmup < --slices")
-    rows = measure(args.slices, args.warmup, args.repeats, args.seed)
+    if not 0 < args.body_warmup < args.body_slices:
+        parser.error("need 0 < --body-warmup < --body-slices")
+    rows = measure(
+        args.slices, args.warmup, args.repeats, args.seed, (args.body_slices, args.body_warmup)
+    )
     print(f"slices {args.warmup}..{args.slices - 1}, seed {args.seed}, best of {args.repeats}")
     print("\n".join(table(rows, args.period)))
     return 0

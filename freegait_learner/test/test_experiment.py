@@ -153,11 +153,12 @@ def test_learning_curve_table_comes_from_the_runs(tmp_path, capsys):
 def test_benchmark_rows_at_the_rule_cap():
     from freegait_learner import benchmark
 
-    rows = benchmark.measure(slices=1100, warmup=1000, repeats=1, seed=0, mu=400)
+    rows = benchmark.measure(slices=1100, warmup=1000, repeats=1, seed=0, body=(6, 3), mu=400)
     names = [f"{agent}, {kind} features" for agent in ("partial_rules", "q_learning")
              for kind in ("paper", "margins")]  # fmt: skip
-    assert [r["name"] for r in rows] == ["ccn (hand-coded)", *names]
-    by = dict(zip(names, rows[1:], strict=True))
+    assert [r["name"] for r in rows] == ["ccn (hand-coded)", *names, "ccn on the MuJoCo body"]
+    by = dict(zip(names, rows[1:-1], strict=True))
+    assert rows[-1]["seconds"] > 10 * rows[0]["seconds"]  # physics: far slower than the model
     for kind in ("paper", "margins"):
         partial, q = by[f"partial_rules, {kind} features"], by[f"q_learning, {kind} features"]
         assert partial["rules"] == 400  # mu, reached within the warm-up
