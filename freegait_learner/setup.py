@@ -31,6 +31,7 @@ setup(
             "diagnose = freegait_learner.diagnose:main",
             "baselines = freegait_learner.baselines:main",
             "physics = freegait_learner.physics:main",
+            "body_picture = freegait_learner.body_picture:main",
         ],
         # the gait node's `learned` strategy (freegait_gait finds it without depending on us)
         "freegait_gait.strategies": ["learned = freegait_learner.learned:Learned"],

@@ -12,7 +12,9 @@
 #      out/learning_curve.png, with the rules learned on seed 0 saved to out/rules.json;
 #   5. the learning graph (sim, gait acting with the learned rules, learner: separate processes,
 #      lockstep) on the paper's scenario, starting from those rules and learning on, recorded to a
-#      rosbag2 bag, out/bag, and read back (bag_summary; bag_plot draws it to out/bag.png).
+#      rosbag2 bag, out/bag, and read back (bag_summary; bag_plot draws it to out/bag.png);
+#   6. the hexapod walking the tripod on the MuJoCo body (body_picture), drawn from its poses:
+#      out/body.png (snapshots) and out/body.gif (a few seconds).
 # SLICES (default 40) sets the length of run 1, ROS_DOMAIN_ID its DDS domain.
 set -euo pipefail
 ws="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
@@ -68,3 +70,6 @@ wait "$graph"
 trap - EXIT
 "$ws/run" freegait_gait bag_summary "$out/bag"
 "$ws/run" freegait_learner bag_plot "$out/bag" --out "$out/bag.png"
+
+echo "== 6. the hexapod on the MuJoCo body, drawn from its poses (out/body.png, out/body.gif)"
+"$ws/run" freegait_learner body_picture --out "$out/body.png" --gif "$out/body.gif"

@@ -127,6 +127,9 @@ class MujocoHardware(Hardware):
         self.workspaces = self.plan.workspaces
         self.body = body or Body()
         self.safety = Safety()
+        self.watch: Callable[[Body, np.ndarray], None] | None = None
+        """Told ``watch(body, contact)`` at every control step, after the safety figures (a
+        picture's frames)."""
         self.floor = -STAND_HEIGHT + self.body.foot_radius  # foot centres on the floor, body frame
         self.targets = self._planned()
         self.body.stand(self.targets)
@@ -164,7 +167,10 @@ class MujocoHardware(Hardware):
             feet = data.site_xpos[self.body.sites][:, :2]
             grounded &= forces > self.params.contact_force
             slip = float(np.max(np.linalg.norm(feet - planted, axis=1)[grounded], initial=0.0))
-            self._measure(forces > self.params.contact_force, slip)
+            contact = forces > self.params.contact_force
+            self._measure(contact, slip)
+            if self.watch is not None:
+                self.watch(self.body, contact)
 
     def _measure(self, contact: np.ndarray, slip: float) -> None:
         s, body = self.safety, self.body

@@ -302,3 +302,26 @@ def test_the_harness_walks_and_learns_on_the_mujoco_body(capsys):
     cells = [c.strip() for c in cells.strip("|").split("|")]
     assert float(cells[2].split()[0]) > 20 and cells[6] == "0" and cells[7] == "0 of 1"
     assert "the kinematic model" in out.splitlines()[-1]
+
+
+def test_the_body_is_drawn_from_its_poses(tmp_path):
+    from PIL import Image
+
+    from freegait_learner.body_picture import main as picture_main
+    from freegait_learner.body_picture import record
+
+    frames = record("tripod", "headings", 0, 1)
+    # one frame per 10 ms control step of the slice: the landing (none) and the 1 s of motion
+    assert 100 <= len(frames) <= 130
+    assert all(f.legs.shape == (6, 3, 2) and f.outline.shape == (5, 2) for f in frames)
+    # mid-slice, the tripod {1, 4, 5} is in the air: the body stands on 2, 3, 6, its centre of
+    # mass inside their triangle
+    middle = frames[len(frames) // 2]
+    assert middle.contact.tolist() == [False, True, True, False, False, True]
+    assert middle.margin > 0.01
+    # the frames follow the body: its centre of mass moved in the slice
+    assert np.linalg.norm(frames[-1].com - frames[0].com) > 0.002
+    png, gif = tmp_path / "body.png", tmp_path / "body.gif"
+    assert picture_main(["--slices", "1", "--out", str(png), "--gif", str(gif)]) == 0
+    assert Image.open(png).size[0] > 500
+    assert Image.open(gif).n_frames == -(-len(frames) // 5)  # every fifth control step
