@@ -49,7 +49,7 @@
     max_yaw_rate: 10.0
     # Seed of the simulated robot (initial posture, random terrain, headings).
     seed: 0
-    # Duration of a slice's motion on the body [s] (our choice, measured: at 0.5 s the body, stopping at every slice, tips onto two feet within 20 slices on random headings; docs/hardware.md).
+    # Duration of a slice's motion on the body [s] (our choice, measured: at 0.5 s the body, stopping at every slice, tips onto two feet on random headings; docs/hardware.md).
     slice_duration: 1.0
     # Time a landing foot takes to come down from step_height [s].
     landing_duration: 0.1

@@ -12,10 +12,10 @@ A slice on the body, stop and go: ``land`` brings the landing feet down (minimum
 ``slice_duration``, the supporting feet back by the planned advance and the stepping feet through
 the air to their landing points, on minimum-jerk profiles (zero speed and acceleration at both
 ends, so the body starts and stops without a jolt), the stepping feet held ``step_height`` up at
-the end. The body stops at every slice: at 0.5 s slices on random headings its front foot
-unloads within 20 slices (the body's deceleration tips it over its two other supporters), at 1 s
-it does not (docs/hardware.md, "The hexapod on the MuJoCo body"). A continuous body motion through
-the slices would allow faster slices; it is not built.
+the end. The body stops at every slice: at 0.5 s slices on random headings its deceleration
+tips it onto two feet and the driver stops, at 1 s it does not (docs/hardware.md, "The hexapod
+as a physical body"). A continuous body motion through the slices would allow faster slices; it
+is not built.
 
 Safety is measured, not assumed (``Safety``): over each slice, every ``control_period``, the
 static stability margin of the feet that carry load, the body's tilt and height, each supporting
@@ -51,8 +51,7 @@ class MujocoHardwareParams(SimHardwareParams):
     slice_duration: float = param(
         1.0,
         "Duration of a slice's motion on the body [s] (our choice, measured: at 0.5 s the body, "
-        "stopping at every slice, tips onto two feet within 20 slices on random headings; "
-        "docs/hardware.md).",
+        "stopping at every slice, tips onto two feet on random headings; docs/hardware.md).",
     )
     landing_duration: float = param(
         0.1, "Time a landing foot takes to come down from step_height [s]."

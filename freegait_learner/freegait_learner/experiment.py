@@ -112,14 +112,14 @@ ROBOTS = ("kinematic", "mujoco")
 driver's robot (freegait_driver.mujoco_hardware), planned by the kinematic model."""
 
 
-def make_robot(kind: str, params: HexapodParams) -> Hexapod | MujocoRobot:
-    """A robot of ``kind`` (``ROBOTS``) on the scenario ``params``; the body's own parameters
-    are its defaults."""
+def make_robot(kind: str, params: HexapodParams, **body) -> Hexapod | MujocoRobot:
+    """A robot of ``kind`` (``ROBOTS``) on the scenario ``params``; ``body``: parameters of the
+    MuJoCo body (``MujocoHardwareParams``) other than its defaults."""
     if kind == "kinematic":
         return Hexapod(params)
     if kind == "mujoco":
         plan = {f.name: getattr(params, f.name) for f in fields(params)}
-        return MujocoRobot(MujocoHardwareParams(**plan))
+        return MujocoRobot(MujocoHardwareParams(**plan, **body))
     raise ValueError(f"robot must be one of {ROBOTS}, not {kind!r}")
 
 

@@ -25,6 +25,7 @@ from itertools import product
 
 import numpy as np
 
+from freegait_driver.mujoco_hardware import MujocoHardwareParams
 from freegait_driver.robot import UnstableReadingError
 from freegait_gait.strategies import STRATEGIES
 from freegait_learner import rulefile
@@ -41,9 +42,12 @@ def strategy_of(name: str, rules_file: str | None):
     return Greedy(PartialRuleLearner(PartialRuleParams(features=rules.features), rules))
 
 
-def walk(name: str, scenario: str, seed: int, slices: int, rules_file: str | None) -> dict:
-    """One run on the body: per-slice measured and planned advance [m], and its safety."""
-    robot = make_robot("mujoco", SCENARIOS[scenario])
+def walk(
+    name: str, scenario: str, seed: int, slices: int, rules_file: str | None, duration: float
+) -> dict:
+    """One run on the body (slices of ``duration`` [s]): per-slice measured and planned advance
+    [m], and its safety."""
+    robot = make_robot("mujoco", SCENARIOS[scenario], slice_duration=duration)
     state, _ = robot.reset(seed=seed)
     strategy = strategy_of(name, rules_file)
     measured, planned, stopped = [], [], False
@@ -107,6 +111,12 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--scenarios", nargs="+", default=["headings", "scarce"], choices=SCENARIOS)
     parser.add_argument("--seeds", type=int, default=10)
     parser.add_argument("--slices", type=int, default=300)
+    parser.add_argument(
+        "--slice-duration",
+        type=float,
+        default=MujocoHardwareParams.slice_duration,
+        help="duration of a slice on the body [s]",
+    )
     parser.add_argument("--jobs", type=int, default=2, help="processes")
     args = parser.parse_args(argv)
     if "learned" in args.strategies and not args.rules:
@@ -114,12 +124,14 @@ def main(argv: list[str] | None = None) -> int:
     seeds = range(args.seeds)
     jobs = list(product(args.scenarios, args.strategies, seeds))
     with ProcessPoolExecutor(args.jobs) as pool:
-        runs = list(pool.map(_walk, [(n, sc, s, args.slices, args.rules) for sc, n, s in jobs]))
+        work = [(n, sc, s, args.slices, args.rules, args.slice_duration) for sc, n, s in jobs]
+        runs = list(pool.map(_walk, work))
     by = {}
     for (scenario, name, _), run in zip(jobs, runs, strict=True):
         by.setdefault((scenario, name), []).append(run)
     print(
-        f"MuJoCo body (1 s slices), {args.seeds} seeds x {args.slices} slices per run\n\n"
+        f"MuJoCo body ({args.slice_duration:g} s slices), {args.seeds} seeds x {args.slices} "
+        "slices per run (a stopped run ends there)\n\n"
         "| scenario | strategy | measured advance [mm/slice] | kinematic model, same commands "
         "| correlation by slice | mean error [mm] | falls | driver stopped | smallest stability "
         "margin [mm] | largest slip [mm] |\n| --- | --- | --- | --- | --- | --- | --- | --- | "
