@@ -8,7 +8,6 @@ Feet are foot-sphere centres in the body frame (``base_link``, REP 103) [m], sha
 
 from __future__ import annotations
 
-import itertools
 import math
 from importlib.resources import files
 from pathlib import Path
@@ -107,12 +106,11 @@ class Body:
         """shape (6,): the normal force of the floor on each foot [N]."""
         forces = np.zeros(6)
         wrench = np.zeros(6)
-        for k in range(self.data.ncon):
-            contact = self.data.contact[k]
-            for leg, geom in enumerate(self.feet_geoms):
-                if geom in (contact.geom1, contact.geom2):
-                    mujoco.mj_contactForce(self.model, self.data, k, wrench)
-                    forces[leg] += wrench[0]
+        pairs = self.data.contact.geom  # shape (ncon, 2): the two geoms of each contact
+        foot = pairs[:, :, None] == self.feet_geoms  # (ncon, 2, 6)
+        for k, leg in zip(*np.nonzero(foot.any(axis=1)), strict=True):
+            mujoco.mj_contactForce(self.model, self.data, int(k), wrench)
+            forces[leg] += wrench[0]
         return forces
 
     def stability_margin(self, contact: np.ndarray) -> float:
@@ -123,20 +121,19 @@ class Body:
         com = self.data.subtree_com[self.base][:2]
         if len(feet) < 3:
             return -math.inf
-        inside = math.inf
-        for i, j in itertools.combinations(range(len(feet)), 2):
-            edge = feet[j] - feet[i]
-            normal = np.array([-edge[1], edge[0]]) / np.linalg.norm(edge)
-            side = (feet - feet[i]) @ normal
-            if np.all(side >= -1e-12) or np.all(side <= 1e-12):  # an edge of the hull
-                inward = 1.0 if np.all(side >= -1e-12) else -1.0
-                inside = min(inside, inward * float((com - feet[i]) @ normal))
-        return inside
+        # every pair of feet as a line; those with all the feet on one side are the hull's edges
+        i, j = np.triu_indices(len(feet), 1)
+        edge = feet[j] - feet[i]
+        normal = np.column_stack([-edge[:, 1], edge[:, 0]]) / np.linalg.norm(edge, axis=1)[:, None]
+        side = np.einsum("pk,pmk->pm", normal, feet[None, :, :] - feet[i][:, None, :])
+        left, right = np.all(side >= -1e-12, axis=1), np.all(side <= 1e-12, axis=1)
+        inward = np.where(left, 1.0, -1.0)
+        distance = inward * np.einsum("pk,pk->p", normal, com - feet[i])
+        return float(distance[left | right].min())
 
     def body_on_floor(self) -> bool:
         """The body itself touches the floor (a fall)."""
-        contacts = self.data.contact[: self.data.ncon]
-        return any(self.body_geom in (c.geom1, c.geom2) for c in contacts)
+        return bool(np.any(self.data.contact.geom == self.body_geom))
 
     def tilt(self) -> float:
         """The angle between the body's z axis and the vertical [rad]."""

@@ -6,12 +6,14 @@ model they were designed on, over seeds.
 
 Each strategy walks each seed's robot of each scenario on the body (the driver's robot, its
 interlock included) for ``--slices`` slices; ``learned`` is the greedy gait of the rules in
-``--rules`` (learned on the kinematic model, deployed on the body). Per run: the measured advance
-[mm/slice]; falls; whether the driver stopped on a reading that broke the stability rule (the run
-ends there); the smallest static stability margin and the largest foot slip over the run; and the
-kinematic model's advance for the same commands (the plan of each slice), its correlation with
-the measured one slice by slice and the mean error. The last line times the body against the
-kinematic model in the same run (slices per second, in-process, the gait's decision included).
+``--rules`` (learned on the kinematic model, deployed on the body); ``random`` commands one of the
+18 stable up sets at random every slice (seeded), the stability rule's whole range. Per run: the
+measured advance [mm/slice]; falls; whether the driver stopped on a reading that broke the
+stability rule (the run ends there); the smallest static stability margin and the largest foot slip
+over the run; and the kinematic model's advance for the same commands (the plan of each slice), its
+correlation with the measured one slice by slice and the mean error. The last line times the body
+against the kinematic model in the same run (slices per second, in-process, the gait's decision
+included).
 """
 
 from __future__ import annotations
@@ -27,15 +29,32 @@ import numpy as np
 
 from freegait_driver.mujoco_hardware import MujocoHardwareParams
 from freegait_driver.robot import UnstableReadingError
-from freegait_gait.strategies import STRATEGIES
+from freegait_gait.rules import relations
+from freegait_gait.strategies import STRATEGIES, Decision
 from freegait_learner import rulefile
 from freegait_learner.experiment import SCENARIOS, make_robot
 from freegait_learner.learned import Greedy
-from freegait_learner.partial_rules import PartialRuleLearner, PartialRuleParams
+from freegait_learner.partial_rules import ACTIONS, PartialRuleLearner, PartialRuleParams, up_list
 
 
-def strategy_of(name: str, rules_file: str | None):
-    """A gait strategy by name; ``learned``: the greedy gait of the rules of ``rules_file``."""
+class RandomStable:
+    """Every slice one of the 18 stable up sets (``ACTIONS``), drawn uniformly."""
+
+    name = "random"
+
+    def __init__(self, seed: int) -> None:
+        self.rng = np.random.default_rng([seed, 3])
+
+    def decide(self, slice_: int, lifted, rear_margin) -> Decision:
+        up = up_list(ACTIONS[self.rng.integers(len(ACTIONS))])
+        return Decision(up=up, relations=relations(rear_margin), virtual="", allowed=up)
+
+
+def strategy_of(name: str, rules_file: str | None, seed: int):
+    """A gait strategy by name; ``learned``: the greedy gait of the rules of ``rules_file``;
+    ``random``: ``RandomStable``."""
+    if name == "random":
+        return RandomStable(seed)
     if name != "learned":
         return STRATEGIES[name]()
     rules = rulefile.load(rules_file)
@@ -49,7 +68,7 @@ def walk(
     [m], and its safety."""
     robot = make_robot("mujoco", SCENARIOS[scenario], slice_duration=duration)
     state, _ = robot.reset(seed=seed)
-    strategy = strategy_of(name, rules_file)
+    strategy = strategy_of(name, rules_file, seed)
     measured, planned, stopped = [], [], False
     start = time.perf_counter()
     try:
