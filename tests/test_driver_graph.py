@@ -81,9 +81,13 @@ def test_the_graphs_run_on_the_mujoco_body(graph, graph_file, of):
         listener.create_subscription(
             RuleSet, RULES, lambda m: learned.extend(empty_rule_updates(m)), RULES_QOS
         )
+        # learning from scratch on the body, the gait walks little in its first 100 slices
+        slices = 200 if learning else 60
         graph.spin_until(
-            lambda: len(watch.rewards) >= 60 and (max(learned, default=0) >= 40 or not learning),
-            timeout=90,
+            lambda: (
+                len(watch.rewards) >= slices and (max(learned, default=0) >= 40 or not learning)
+            ),
+            timeout=120,
         )
     finally:
         launcher.send_signal(signal.SIGINT)

@@ -58,9 +58,11 @@ class MujocoHardwareParams(SimHardwareParams):
     )
     step_height: float = param(0.015, "Height a stepping foot is lifted to [m].")
     contact_force: float = param(
-        0.5,
-        "Normal force above which a foot counts as on the ground [N] (our choice: a sixth of "
-        "what a foot of the standing body carries, 3 N).",
+        0.05,
+        "Normal force above which a foot counts as on the ground [N] (our choice, under 2 % of "
+        "the 3 N a foot of the standing body carries: at 0.5 N a foot on the floor under a light "
+        "load read as lifted and stopped the driver in 9 of 20 runs of random stable commands; "
+        "docs/hardware.md).",
     )
     control_period: float = param(
         0.01,
