@@ -20,6 +20,8 @@ STAND_HEIGHT = 0.06
 """Height of the body centre above the floor when standing [m] (the model's start pose)."""
 
 
+PAIRS = {n: np.triu_indices(n, 1) for n in range(3, 7)}
+"""The pairs of n feet, for n = 3 to 6."""
 MODEL = files("freegait_driver") / "models" / "hexapod.xml"
 """The MJCF file of the body, installed with the package."""
 
@@ -61,6 +63,7 @@ class Body:
         joints = ids(mujoco.mjtObj.mjOBJ_JOINT, parts)
         self.qpos = m.jnt_qposadr[joints]
         self.ranges = m.jnt_range[joints].reshape(6, 3, 2)
+        self.low, self.high = self.ranges[..., 0].copy(), self.ranges[..., 1].copy()
 
     def inverse_kinematics(self, feet: np.ndarray) -> np.ndarray:
         """shape (6, 3): the joint angles that put each foot at ``feet`` (body frame), the knee
@@ -73,13 +76,13 @@ class Body:
         down = -rel[:, 2]
         a, b = self.femur, self.tibia
         cos_knee = (reach**2 + down**2 - a * a - b * b) / (2.0 * a * b)
-        far = np.flatnonzero(np.abs(cos_knee) > 1.0)
-        if far.size:
+        if np.any(np.abs(cos_knee) > 1.0):
+            far = np.flatnonzero(np.abs(cos_knee) > 1.0)
             raise ValueError(f"feet out of reach: legs {[int(leg) + 1 for leg in far]}")
         knee = np.arccos(cos_knee)
         femur = np.arctan2(down, reach) - np.arctan2(b * np.sin(knee), a + b * np.cos(knee))
         angles = np.stack([coxa, femur, knee], axis=1)
-        outside = (angles < self.ranges[..., 0]) | (angles > self.ranges[..., 1])
+        outside = (angles < self.low) | (angles > self.high)
         if outside.any():
             legs = sorted({int(leg) + 1 for leg in np.flatnonzero(outside.any(axis=1))})
             raise ValueError(f"joint range exceeded: legs {legs}")
@@ -122,7 +125,7 @@ class Body:
         if len(feet) < 3:
             return -math.inf
         # every pair of feet as a line; those with all the feet on one side are the hull's edges
-        i, j = np.triu_indices(len(feet), 1)
+        i, j = PAIRS[len(feet)]
         edge = feet[j] - feet[i]
         normal = np.column_stack([-edge[:, 1], edge[:, 0]]) / np.linalg.norm(edge, axis=1)[:, None]
         side = np.einsum("pk,pmk->pm", normal, feet[None, :, :] - feet[i][:, None, :])

@@ -167,7 +167,8 @@ class MujocoHardware(Hardware):
             forces = self.body.contact_forces()
             feet = data.site_xpos[self.body.sites][:, :2]
             grounded &= forces > self.params.contact_force
-            slip = float(np.max(np.linalg.norm(feet - planted, axis=1)[grounded], initial=0.0))
+            moved = np.hypot(*(feet - planted).T)
+            slip = float(moved[grounded].max()) if grounded.any() else 0.0
             contact = forces > self.params.contact_force
             self._measure(contact, slip)
             if self.watch is not None:
