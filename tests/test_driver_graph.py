@@ -1,16 +1,21 @@
 """The hardware driver in place of the sim: the hand-coded and the learning graph, from their own
 graph files with the robot's one line changed, run with freegait_driver (over its sim-backed
-hardware) as processes over DDS."""
+hardware, and on the MuJoCo body) as processes over DDS; a fall of the body turns the driver's
+status WARN."""
 
 from __future__ import annotations
 
+import math
 import signal
 
 import pytest
 from conftest import CONFIG, Driver, empty_rule_updates, start_graph
+from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus
 from rclpy.node import Node
+from rclpy.parameter import Parameter
 
-from freegait_msgs.contract import RULES, RULES_QOS
+from freegait_driver.node import DriverNode
+from freegait_msgs.contract import DIAGNOSTICS, ROBOT_STATUS, RULES, RULES_QOS, STREAM_QOS
 from freegait_msgs.msg import RuleSet
 from freegait_msgs.robot import is_stable
 
@@ -97,3 +102,29 @@ def test_the_graphs_run_on_the_mujoco_body(graph, graph_file, of):
     assert sum(r.advance for r in late) > 0.1  # it walks the body: 2.5 mm/slice or more
     assert all(is_stable(r.executed) for r in watch.rewards.values())
     assert bool(learned) == learning
+
+
+def test_a_fall_of_the_mujoco_body_turns_the_drivers_status_warn(graph):
+    driver = graph.add(DriverNode, parameter_overrides=[Parameter("hardware", value="mujoco")])
+    statuses: list[DiagnosticStatus] = []
+    listener = graph.add(Node, node_name="diagnostics_listener")
+    listener.create_subscription(
+        DiagnosticArray, DIAGNOSTICS, lambda m: statuses.extend(m.status), STREAM_QOS
+    )
+
+    def robot_status() -> DiagnosticStatus | None:
+        mine = [s for s in statuses if s.name.endswith(ROBOT_STATUS)]
+        return mine[-1] if mine else None
+
+    graph.spin_until(lambda: robot_status() is not None)
+    assert robot_status().level == DiagnosticStatus.OK
+    assert {kv.key: kv.value for kv in robot_status().values}["falls"] == "0"
+    # the body knocked over, 60 deg about its x axis (its control loop goes on)
+    hardware = driver.robot.hardware
+    data, roll = hardware.body.data, math.radians(60)
+    data.qpos[2] += 0.04
+    data.qpos[3:7] = (math.cos(roll / 2), math.sin(roll / 2), 0.0, 0.0)
+    hardware._run(0.5, lambda tau: hardware.targets)
+    graph.spin_until(lambda: robot_status().level == DiagnosticStatus.WARN)
+    assert "1 falls" in robot_status().message
+    assert {kv.key: kv.value for kv in robot_status().values}["falls"] == "1"
