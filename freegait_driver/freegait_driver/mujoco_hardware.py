@@ -101,6 +101,7 @@ class Safety:
             "falls": self.falls,
             "slice_min_margin_m": self.margin,
             "slice_max_tilt_rad": self.tilt,
+            "slice_min_height_m": self.height,
             "slice_max_slip_m": self.slip,
             "run_min_margin_m": self.min_margin,
             "run_max_tilt_rad": self.max_tilt,
@@ -134,7 +135,9 @@ class MujocoHardware(Hardware):
         self.floor = -STAND_HEIGHT + self.body.foot_radius  # foot centres on the floor, body frame
         self.targets = self._planned()
         self.body.stand(self.targets)
+        self._plant()
         self._run(SETTLE, lambda tau: self.targets)
+        self.safety = Safety()  # the figures of the commanded slices, not of the settling
         self._start = self._pose()
         self._heading = 0.0
         self._cut = 0.0  # the plan's unblocked advance minus its advance [m]
@@ -144,7 +147,14 @@ class MujocoHardware(Hardware):
     def _begin(self) -> None:
         if not self._in_slice:
             self.safety.new_slice()
+            self._plant()
             self._in_slice = True
+
+    def _plant(self) -> None:
+        """Where the feet that carry load are now: a foot's slip is measured from here, while it
+        stays on the ground."""
+        self._grounded = self.body.contact_forces() > self.params.contact_force
+        self._planted = self.body.data.site_xpos[self.body.sites][:, :2].copy()
 
     def _planned(self) -> np.ndarray:
         """shape (6, 3): the plan's feet in the body frame, lifted ones ``step_height`` up."""
@@ -158,18 +168,14 @@ class MujocoHardware(Hardware):
         model, data = self.body.model, self.body.data
         per_control = max(1, round(self.params.control_period / model.opt.timestep))
         controls = max(1, round(seconds / (per_control * model.opt.timestep)))
-        grounded = self.body.contact_forces() > self.params.contact_force
-        planted = self.body.data.site_xpos[self.body.sites][:, :2].copy()
         for k in range(1, controls + 1):
             data.ctrl[:] = self.body.inverse_kinematics(path(k / controls)).ravel()
             for _ in range(per_control):
                 mujoco.mj_step(model, data)
-            forces = self.body.contact_forces()
-            feet = data.site_xpos[self.body.sites][:, :2]
-            grounded &= forces > self.params.contact_force
-            moved = np.hypot(*(feet - planted).T)
-            slip = float(moved[grounded].max()) if grounded.any() else 0.0
-            contact = forces > self.params.contact_force
+            contact = self.body.contact_forces() > self.params.contact_force
+            self._grounded &= contact
+            moved = np.hypot(*(data.site_xpos[self.body.sites][:, :2] - self._planted).T)
+            slip = float(moved[self._grounded].max()) if self._grounded.any() else 0.0
             self._measure(contact, slip)
             if self.watch is not None:
                 self.watch(self.body, contact)

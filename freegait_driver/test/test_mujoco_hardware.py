@@ -59,6 +59,7 @@ def test_the_tripod_walks_the_body_on_random_headings_and_follows_the_plan():
     assert s.falls == 0 and s.max_tilt < math.radians(2) and s.max_slip < 0.01
     assert s.min_margin > -math.inf  # three feet or more carried the body at every control step
     assert robot.counters["falls"] == 0 and "run_min_margin_m" in robot.counters
+    assert 0.05 < robot.counters["slice_min_height_m"] < 0.062  # it stands at 0.06 m
     # the feet read from the body are where the plan put them, within 3 mm
     assert np.abs(hardware.read().feet - plan.feet).max() < 0.003
     assert is_stable(~hardware.read().contact)
