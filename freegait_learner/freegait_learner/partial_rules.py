@@ -113,8 +113,7 @@ class PartialRuleParams:
     )
 
     def __post_init__(self) -> None:
-        if self.features not in FEATURES:
-            raise ValueError(f"features must be one of {sorted(FEATURES)}, not {self.features!r}")
+        check_features(self.features)
 
 
 def features(lifted: Sequence[bool], rear_margin: Sequence[float]) -> int:
@@ -148,6 +147,12 @@ def margin_features(lifted: Sequence[bool], rear_margin: Sequence[float]) -> int
 
 FEATURES = {"paper": features, "margins": margin_features}
 """The feature sets by name; ``freegait_msgs.checks.FEATURE_BITS`` has their widths."""
+
+
+def check_features(name: str) -> None:
+    """ValueError unless ``name`` is a feature set (a learner's ``features`` parameter)."""
+    if name not in FEATURES:
+        raise ValueError(f"features must be one of {sorted(FEATURES)}, not {name!r}")
 
 
 def situation(feature_set: str, lifted: Sequence[bool], rear_margin: Sequence[float]) -> int:
@@ -467,8 +472,8 @@ class PartialRuleLearner:
         order = r.n_initial + np.argsort(relevance[r.n_initial :], kind="stable")
         # view and command in one mask and one value word: the feature bits, then 6 leg bits
         width = FEATURE_BITS[r.features]
-        mask = (r.view_mask | r.command_mask << width).astype(np.int64)
-        values = (r.view_values | r.command_values << width).astype(np.int64)
+        mask = r.view_mask | r.command_mask << width
+        values = r.view_values | r.command_values << width
         redundant: list[int] = []
         for block in np.array_split(order, max(1, len(order) // 128)):
             # general[g, w]: rule g's view and command are subsets of rule w's, and g predicts w's

@@ -9,7 +9,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from freegait_learner.partial_rules import ACTIONS, FEATURES
+from freegait_learner.partial_rules import ACTIONS, check_features
 from freegait_learner.returns import Returns
 from freegait_msgs.params import param
 
@@ -46,31 +46,25 @@ class QLearningParams:
     )
 
     def __post_init__(self) -> None:
-        if self.features not in FEATURES:
-            raise ValueError(f"features must be one of {sorted(FEATURES)}, not {self.features!r}")
+        check_features(self.features)
 
 
 class QLearner:
     """Q[situation, action] with epsilon-greedy exploration; same act/learn interface as
-    ``PartialRuleLearner``. The table holds a row for each situation met (``row``): 2^24 rows
-    of the ``margins`` set would not fit."""
+    ``PartialRuleLearner``. The table holds a row for each situation acted in (``q``): 2^24 rows
+    of the ``margins`` set would not fit; a situation never acted in reads as ``initial_q``."""
 
     def __init__(self, params: QLearningParams | None = None) -> None:
         self.params = params or QLearningParams()
         self.q: dict[int, np.ndarray] = {}
+        self.unmet = np.full(len(ACTIONS), self.params.initial_q)
+        self.unmet.flags.writeable = False
         self._last: tuple[int, int] | None = None
         self.returns = Returns(self.params.n_step, self.params.gamma, self.params.average_values)
 
-    def row(self, situation: int) -> np.ndarray:
-        """shape (18,): the Q of each action in ``situation`` (initial_q where it was never
-        met)."""
-        if situation not in self.q:
-            self.q[situation] = np.full(len(ACTIONS), self.params.initial_q)
-        return self.q[situation]
-
     def act(self, situation: int, rng: np.random.Generator) -> int:
         explore = rng.random() < self.params.epsilon
-        row = self.row(situation)
+        row = self.values(situation)
         best = np.flatnonzero(row == row.max())
         action = int(rng.integers(len(ACTIONS))) if explore else int(rng.choice(best))
         self._last = (situation, action)
@@ -81,12 +75,12 @@ class QLearner:
         self._last = (situation, action)
 
     def values(self, situation: int) -> np.ndarray:
-        """shape (18,): each action's Q in ``situation``."""
-        return self.row(situation)
+        """shape (18,): each action's Q in ``situation`` (read only)."""
+        return self.q.get(situation, self.unmet)
 
     def greedy(self, situation: int) -> int:
         """The action of largest Q (the first on a tie), without exploration."""
-        return int(np.argmax(self.row(situation)))
+        return int(np.argmax(self.values(situation)))
 
     def learn(
         self, reward: float, next_situation: int, rng: np.random.Generator, stream: Hashable = 0
@@ -95,8 +89,8 @@ class QLearner:
         if ready is None:
             return
         s, a, part = ready
-        target = part + self.returns.discount * self.row(next_situation).max()
-        row = self.row(s)
+        target = part + self.returns.discount * self.values(next_situation).max()
+        row = self.q.setdefault(s, self.unmet.copy())
         row[a] += self.params.alpha * (target - row[a])
 
     def cut(self, stream: Hashable = 0) -> None:

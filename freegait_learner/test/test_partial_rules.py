@@ -8,6 +8,7 @@ from freegait_learner import rulefile
 from freegait_learner.experiment import SCENARIOS
 from freegait_learner.partial_rules import (
     ACTIONS,
+    FEATURES,
     PartialRuleLearner,
     PartialRuleParams,
     RuleSet,
@@ -22,6 +23,7 @@ from freegait_learner.partial_rules import (
     winners,
 )
 from freegait_learner.qlearning import QLearner, QLearningParams
+from freegait_msgs.checks import FEATURE_BITS
 from freegait_sim.hexapod import Hexapod
 
 
@@ -286,6 +288,7 @@ def test_q_learning_update_by_hand():
     learner.learn(0.04, 9, np.random.default_rng(0))
     # q = 0.2 + 0.1 * (0.04 + 0.5 * 0.2 - 0.2) = 0.194
     assert learner.q[5][action] == pytest.approx(0.194)
+    assert learner.greedy(1234) == 0 and set(learner.q) == {5}  # reading adds no row
     table = np.array([learner.values(s) for s in range(4096)])
     assert np.count_nonzero(table != 0.2) == 1
 
@@ -393,6 +396,13 @@ def test_margin_features_by_hand():
     assert s >> 24 == 0
     with pytest.raises(ValueError, match="features must be one of"):
         PartialRuleParams(features="feet")
+    with pytest.raises(ValueError, match="features must be one of"):
+        QLearningParams(features="feet")
+    # the sets the learner computes are those whose widths the messages' checks know
+    assert set(FEATURES) == set(FEATURE_BITS)
+    for name, observe in FEATURES.items():  # every bit within the width, the top one used
+        s = observe([True] * 6, [0.005, 0.004, 0.003, 0.002, 0.001, 0.0])
+        assert s >> FEATURE_BITS[name] == 0 and s >> (FEATURE_BITS[name] - 1) == 1
 
 
 def test_rules_on_the_margins_features_are_kept_with_their_set_and_refused_by_another(tmp_path):
