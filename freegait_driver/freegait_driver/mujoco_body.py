@@ -33,6 +33,8 @@ class Body:
         hips: shape (6, 3), each coxa joint in the body frame [m].
         mount_yaw: shape (6,), the direction each leg points in at coxa angle 0 [rad].
         coxa, femur, tibia: link lengths [m] (the same for every leg; checked on load).
+        links: shape (6, 3), the ids of each leg's coxa, femur and tibia bodies (their origins are
+            the joints).
         foot_radius: radius of the foot spheres [m].
     """
 
@@ -47,6 +49,7 @@ class Body:
 
         parts = [f"leg{g}_{part}" for g in LEGS for part in ("coxa", "femur", "tibia")]
         coxa, femur, tibia = (ids(mujoco.mjtObj.mjOBJ_BODY, parts)[k::3] for k in range(3))
+        self.links = np.stack([coxa, femur, tibia], axis=1)  # (6, 3) body ids
         self.hips = m.body_pos[coxa].copy()
         w, z = m.body_quat[coxa, 0], m.body_quat[coxa, 3]
         self.mount_yaw = 2.0 * np.arctan2(z, w)  # the coxa frames are turned about z only

@@ -272,12 +272,15 @@ class MujocoRobot:
         self.params = params
         self.hardware: MujocoHardware | None = None
         self.robot: DriverRobot | None = None
+        self.watch: Callable[[Body, np.ndarray], None] | None = None
+        """Given to each body built (``MujocoHardware.watch``)."""
 
     def reset(self, seed: int | None = None, options: dict | None = None):
         if options:
             raise ValueError(f"the MuJoCo body starts from its seed's posture, not {options}")
         seed = self.params.seed if seed is None else seed
         self.hardware = MujocoHardware(replace(self.params, seed=seed))
+        self.hardware.watch = self.watch
         self.robot = DriverRobot(self.hardware)
         return self.robot.observe(), {}
 

@@ -48,7 +48,7 @@ def measure(
     warmup: int,
     repeats: int,
     seed: int,
-    body: tuple[int, int] = (60, 20),
+    body: tuple[int, int],
     **overrides,
 ) -> list[dict]:
     """One row per gait (each learner on each feature set): ``name``, ``seconds`` per slice,

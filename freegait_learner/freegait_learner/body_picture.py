@@ -17,12 +17,11 @@ import sys
 from dataclasses import dataclass
 from pathlib import Path
 
-import mujoco
 import numpy as np
 
-from freegait_driver.mujoco_body import LEGS, Body
+from freegait_driver.mujoco_body import Body
 from freegait_gait.strategies import STRATEGIES
-from freegait_learner.experiment import SCENARIOS, make_robot
+from freegait_learner.experiment import SCENARIOS, make_robot, run
 
 GIF_FPS = 20
 """Frames per second of the GIF; it shows every ``GIF_EVERY``-th control step (real time at
@@ -47,25 +46,21 @@ class Frame:
 class Recorder:
     """Keeps a ``Frame`` each time the hardware's ``watch`` is told."""
 
-    def __init__(self, body: Body) -> None:
-        m = body.model
-        ids = {
-            part: [mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_BODY, f"leg{g}_{part}") for g in LEGS]
-            for part in ("coxa", "tibia")
-        }
-        self.coxa, self.tibia = ids["coxa"], ids["tibia"]
-        geom = mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_GEOM, "body")
-        self.half = m.geom_size[geom][:2].copy()
+    def __init__(self) -> None:
         self.frames: list[Frame] = []
 
     def __call__(self, body: Body, contact: np.ndarray) -> None:
         d = body.data
         rot = d.xmat[body.base].reshape(3, 3)[:2, :2]
-        hx, hy = self.half
+        hx, hy = body.model.geom_size[body.body_geom][:2]
         corners = np.array([[hx, hy], [-hx, hy], [-hx, -hy], [hx, -hy], [hx, hy]])
         outline = corners @ rot.T + d.xpos[body.base][:2]
         legs = np.stack(
-            [d.xpos[self.coxa][:, :2], d.xpos[self.tibia][:, :2], d.site_xpos[body.sites][:, :2]],
+            [
+                d.xpos[body.links[:, 0], :2],
+                d.xpos[body.links[:, 2], :2],
+                d.site_xpos[body.sites][:, :2],
+            ],
             axis=1,
         )
         self.frames.append(
@@ -83,13 +78,9 @@ class Recorder:
 def record(strategy: str, scenario: str, seed: int, slices: int) -> list[Frame]:
     """Walk ``slices`` slices of ``strategy`` on the body and keep its frames."""
     robot = make_robot("mujoco", SCENARIOS[scenario])
-    state, _ = robot.reset(seed=seed)
-    recorder = Recorder(robot.hardware.body)
-    robot.hardware.watch = recorder
-    gait = STRATEGIES[strategy]()
-    for _ in range(slices):
-        state, *_ = robot.step(gait.decide(state.slice, state.lifted, state.rear_margin).up)
-    return recorder.frames
+    robot.watch = Recorder()
+    run(strategy, SCENARIOS[scenario], seed, slices, hexapod=robot)
+    return robot.watch.frames
 
 
 def draw(ax, frame: Frame, view: tuple[np.ndarray, np.ndarray]) -> None:

@@ -8,7 +8,7 @@ Pure Python + numpy (no ROS): the same loop the nodes run over topics, without t
 from __future__ import annotations
 
 import copy
-from dataclasses import dataclass, fields, replace
+from dataclasses import asdict, dataclass, fields, replace
 
 import numpy as np
 
@@ -118,8 +118,7 @@ def make_robot(kind: str, params: HexapodParams, **body) -> Hexapod | MujocoRobo
     if kind == "kinematic":
         return Hexapod(params)
     if kind == "mujoco":
-        plan = {f.name: getattr(params, f.name) for f in fields(params)}
-        return MujocoRobot(MujocoHardwareParams(**plan, **body))
+        return MujocoRobot(MujocoHardwareParams(**asdict(params), **body))
     raise ValueError(f"robot must be one of {ROBOTS}, not {kind!r}")
 
 

@@ -32,7 +32,7 @@ from freegait_driver.robot import UnstableReadingError
 from freegait_gait.rules import relations
 from freegait_gait.strategies import STRATEGIES, Decision
 from freegait_learner import rulefile
-from freegait_learner.experiment import SCENARIOS, make_robot
+from freegait_learner.experiment import SCENARIOS, make_robot, run
 from freegait_learner.learned import Greedy
 from freegait_learner.partial_rules import ACTIONS, PartialRuleLearner, PartialRuleParams, up_list
 
@@ -100,11 +100,7 @@ def kinematic_rate(scenario: str, seeds: range, slices: int) -> float:
     """Slices per second of the kinematic model with ccn, in-process."""
     start = time.perf_counter()
     for seed in seeds:
-        robot = make_robot("kinematic", SCENARIOS[scenario])
-        state, _ = robot.reset(seed=seed)
-        strategy = STRATEGIES["ccn"]()
-        for _ in range(slices):
-            state, *_ = robot.step(strategy.decide(state.slice, state.lifted, state.rear_margin).up)
+        run("ccn", SCENARIOS[scenario], seed, slices)
     return len(seeds) * slices / (time.perf_counter() - start)
 
 
@@ -146,8 +142,8 @@ def main(argv: list[str] | None = None) -> int:
         work = [(n, sc, s, args.slices, args.rules, args.slice_duration) for sc, n, s in jobs]
         runs = list(pool.map(_walk, work))
     by = {}
-    for (scenario, name, _), run in zip(jobs, runs, strict=True):
-        by.setdefault((scenario, name), []).append(run)
+    for (scenario, name, _), one in zip(jobs, runs, strict=True):
+        by.setdefault((scenario, name), []).append(one)
     print(
         f"MuJoCo body ({args.slice_duration:g} s slices), {args.seeds} seeds x {args.slices} "
         "slices per run (a stopped run ends there)\n\n"
