@@ -58,7 +58,9 @@ def test_the_node_reference_and_the_graph_picture_are_what_the_generator_writes(
     assert gen.stale() == [], "run: source ros2_ws/env.sh && python docs/generate.py"
 
 
-def test_the_reference_lists_every_parameter_and_topic_and_goes_stale_when_one_changes():
+def test_the_reference_lists_every_parameter_and_topic_and_goes_stale_when_one_changes(
+    monkeypatch,
+):
     gen = generator()
     text = gen.reference()
     for _, _, classes in gen.NODES.values():
@@ -67,5 +69,5 @@ def test_the_reference_lists_every_parameter_and_topic_and_goes_stale_when_one_c
                 assert f"| `{f.name}` |" in text and gen.cell(f.metadata["doc"]) in text
     for topic, kind in gen.contract.TYPES.items():
         assert f"| `{topic}` | `{kind}` |" in text
-    gen.contract.NOTES[gen.contract.TERRAIN] = "changed"
+    monkeypatch.setitem(gen.contract.NOTES, gen.contract.TERRAIN, "changed")
     assert gen.DOCS / "reference.md" in gen.stale()

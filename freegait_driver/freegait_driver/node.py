@@ -39,7 +39,7 @@ def implementations() -> dict[str, type]:
 
 
 class DriverNode(RobotNode):
-    """Hexapod driver. See docs/hardware.md and docs/nodes.md for topics and parameters."""
+    """Hexapod driver. See docs/hardware.md, and docs/reference.md for topics and parameters."""
 
     def __init__(self, **kwargs) -> None:
         super().__init__("freegait_driver", **kwargs)

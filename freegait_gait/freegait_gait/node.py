@@ -78,7 +78,7 @@ class GaitNodeConfig:
 
 
 class GaitNode(Node):
-    """Hand-coded gait. See docs/nodes.md for topics and parameters."""
+    """Hand-coded gait. See docs/nodes.md, and docs/reference.md for topics and parameters."""
 
     def __init__(self, **kwargs) -> None:
         super().__init__("freegait_gait", **kwargs)

@@ -209,7 +209,8 @@ class Stream:
 
 
 class LearnerNode(Node):
-    """Partial-rule learner. See docs/learner.md for topics, services and parameters."""
+    """Partial-rule learner. See docs/learner.md, and docs/reference.md for its topics, services
+    and parameters."""
 
     def __init__(self, **kwargs) -> None:
         super().__init__("freegait_learner", **kwargs)

@@ -209,7 +209,7 @@ class RobotNode(Node):
 
 
 class SimNode(RobotNode):
-    """Simulated hexapod. See docs/nodes.md for topics and parameters."""
+    """Simulated hexapod. See docs/nodes.md, and docs/reference.md for topics and parameters."""
 
     def __init__(self, **kwargs) -> None:
         super().__init__("freegait_sim", **kwargs)
