@@ -20,10 +20,27 @@ STAND_HEIGHT = 0.06
 """Height of the body centre above the floor when standing [m] (the model's start pose)."""
 
 
-PAIRS = {n: np.triu_indices(n, 1) for n in range(3, 7)}
-"""The pairs of n feet, for n = 3 to 6."""
 MODEL = files("freegait_driver") / "models" / "hexapod.xml"
 """The MJCF file of the body, installed with the package."""
+
+
+def convex_hull(points: list[list[float]]) -> list[tuple[float, float]]:
+    """The convex hull of a few points in the plane, counter-clockwise, without collinear points
+    (Andrew's monotone chain: in plain Python, faster than numpy on six feet)."""
+    pts = sorted(map(tuple, points))
+
+    def turn(o, a, b) -> float:
+        return (a[0] - o[0]) * (b[1] - o[1]) - (a[1] - o[1]) * (b[0] - o[0])
+
+    chains = []
+    for ordered in (pts, pts[::-1]):  # the lower chain, then the upper one
+        chain: list[tuple[float, float]] = []
+        for p in ordered:
+            while len(chain) >= 2 and turn(chain[-2], chain[-1], p) <= 0:
+                chain.pop()
+            chain.append(p)
+        chains.append(chain[:-1])
+    return chains[0] + chains[1]
 
 
 class Body:
@@ -124,18 +141,15 @@ class Body:
         lies inside the support polygon of the feet in ``contact`` (shape (6,), bool), the
         distance to its nearest edge; negative outside it, -inf on fewer than three feet."""
         feet = self.data.site_xpos[self.sites][np.asarray(contact, dtype=bool), :2]
-        com = self.data.subtree_com[self.base][:2]
         if len(feet) < 3:
             return -math.inf
-        # every pair of feet as a line; those with all the feet on one side are the hull's edges
-        i, j = PAIRS[len(feet)]
-        edge = feet[j] - feet[i]
-        normal = np.column_stack([-edge[:, 1], edge[:, 0]]) / np.linalg.norm(edge, axis=1)[:, None]
-        side = np.einsum("pk,pmk->pm", normal, feet[None, :, :] - feet[i][:, None, :])
-        left, right = np.all(side >= -1e-12, axis=1), np.all(side <= 1e-12, axis=1)
-        inward = np.where(left, 1.0, -1.0)
-        distance = inward * np.einsum("pk,pk->p", normal, com - feet[i])
-        return float(distance[left | right].min())
+        hull = convex_hull(feet.tolist())
+        cx, cy = (float(v) for v in self.data.subtree_com[self.base][:2])
+        # the signed distance to each edge, positive on its left: inside the counter-clockwise hull
+        return min(
+            ((bx - ax) * (cy - ay) - (by - ay) * (cx - ax)) / math.hypot(bx - ax, by - ay)
+            for (ax, ay), (bx, by) in zip(hull, hull[1:] + hull[:1], strict=True)
+        )
 
     def body_on_floor(self) -> bool:
         """The body itself touches the floor (a fall)."""

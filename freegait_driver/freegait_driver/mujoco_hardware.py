@@ -170,8 +170,7 @@ class MujocoHardware(Hardware):
         controls = max(1, round(seconds / (per_control * model.opt.timestep)))
         for k in range(1, controls + 1):
             data.ctrl[:] = self.body.inverse_kinematics(path(k / controls)).ravel()
-            for _ in range(per_control):
-                mujoco.mj_step(model, data)
+            mujoco.mj_step(model, data, per_control)
             contact = self.body.contact_forces() > self.params.contact_force
             self._grounded &= contact
             moved = np.hypot(*(data.site_xpos[self.body.sites][:, :2] - self._planted).T)

@@ -100,6 +100,7 @@ class DriverRobot:
             "cancelled": cancelled,
             "twist": motion.twist,
             "executed": up.tolist(),
+            "status": self.hardware.status(),
         }
         return self.observe(), motion.advance, False, False, info
 

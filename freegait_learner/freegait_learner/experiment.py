@@ -61,6 +61,9 @@ class Trace:
         heading: shape (T,), heading of the slice [rad].
         position: shape (T + 1, 2), body position before each slice and after the last [m].
         relations: the real gait state of each slice.
+        status: the robot's own figures of each slice, by name: on the MuJoCo body its safety
+            (``freegait_driver.mujoco_hardware.Safety.values``: stability margin, tilt, height,
+            slip, falls); empty on the kinematic model.
     """
 
     advance: np.ndarray
@@ -72,6 +75,7 @@ class Trace:
     heading: np.ndarray
     position: np.ndarray
     relations: list[str]
+    status: list[dict]
 
 
 class Lookahead:
@@ -163,7 +167,7 @@ def run(
     for _ in range(slices):
         decision = decider.decide(state.slice, state.lifted, state.rear_margin)
         next_state, reward, _, _, info = hexapod.step(decision.up)
-        rows.append((reward, info["blocked"], decision, state))
+        rows.append((reward, info["blocked"], decision, state, info.get("status", {})))
         positions.append(hexapod.position)
         state = next_state
     return Trace(
@@ -176,6 +180,7 @@ def run(
         heading=np.array([r[3].heading for r in rows]),
         position=np.array(positions),
         relations=[r[2].relations for r in rows],
+        status=[r[4] for r in rows],
     )
 
 

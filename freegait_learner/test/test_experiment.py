@@ -86,7 +86,7 @@ def test_marginal_after_heading_changes_by_hand():
     # Before 6 the CCN is 2: not counted. Before 12 it is 3 and stays 3 up to slice 16: no hit.
     heading = np.array([0.0] * 3 + [1.0] * 3 + [2.0] * 6 + [3.0] * 8)
     ccn_ = np.array([3, 3, 3, 3, 3, 2, 2, 3, 3, 3, 3, 3, 3, 3, 3, 3, 3, 2, 3, 3])
-    trace = Trace(*[None] * 2, ccn_, *[None] * 3, heading, *[None] * 2)
+    trace = Trace(*[None] * 2, ccn_, *[None] * 3, heading, *[None] * 3)
     assert marginal_after_changes(trace) == (1, 2)
     # the CCN 2 at slice 17 is 6 slices after the change at 12: outside 5, inside 6
     assert marginal_after_changes(trace, within=6) == (2, 2)
@@ -290,6 +290,10 @@ def test_the_harness_walks_and_learns_on_the_mujoco_body(capsys):
     assert np.array_equal(body.up, plan.up)
     assert not np.array_equal(body.advance, plan.advance)
     assert abs(body.advance.mean() / plan.advance.mean() - 1) < 0.15
+    # the body's safety figures, slice by slice, in the trace; none on the kinematic model
+    margins = [s["slice_min_margin_m"] for s in body.status]
+    assert len(margins) == 12 and 0 < min(margins) < 0.1 and body.status[-1]["falls"] == 0
+    assert all(s["slice_max_tilt_rad"] < 0.2 for s in body.status) and plan.status == [{}] * 12
     trained = learn("partial_rules", params, 2, 30, robot="mujoco", mu=100)
     assert len(trained.rewards) == 30 and np.all(trained.rewards >= 0)
     assert trained.learner.rules.updates[0] == 30  # it learned from every slice on the body
