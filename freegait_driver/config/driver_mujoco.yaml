@@ -57,6 +57,8 @@
     step_height: 0.015
     # Normal force above which a foot counts as on the ground [N] (our choice, under 2 % of the 3 N a foot of the standing body carries: at 0.5 N a foot on the floor under a light load read as lifted and stopped the driver in 9 of 20 runs of random stable commands; docs/hardware.md).
     contact_force: 0.05
+    # A foot reads as on the ground for this long after it last carried more than contact_force [s] (our choice: a foot resting on the floor unloads for moments while other feet land; read as lifted, it was not lifted when commanded and the body stalled where footholds are scarce; docs/hardware.md).
+    contact_memory: 0.05
     # Period of the legs' control (new joint targets from the inverse kinematics) and of the safety measurements [s] (a servo bus's 100 Hz).
     control_period: 0.01
     # Tilt of the body beyond which it counts as a fall [rad] (our choice: about 30 deg).

@@ -15,6 +15,8 @@ from pathlib import Path
 import mujoco
 import numpy as np
 
+from freegait_sim.terrain import Terrain
+
 LEGS = range(1, 7)
 STAND_HEIGHT = 0.06
 """Height of the body centre above the floor when standing [m] (the model's start pose)."""
@@ -22,6 +24,9 @@ STAND_HEIGHT = 0.06
 
 MODEL = files("freegait_driver") / "models" / "hexapod.xml"
 """The MJCF file of the body, installed with the package."""
+HOLE_DEPTH = 0.03
+"""Depth of a hole in the body's floor [m]: twice a stepping foot's height, so that a foot
+lowered onto a hole to where the floor would be finds nothing under it."""
 
 
 def convex_hull(points: list[list[float]]) -> list[tuple[float, float]]:
@@ -43,6 +48,42 @@ def convex_hull(points: list[list[float]]) -> list[tuple[float, float]]:
     return chains[0] + chains[1]
 
 
+def floor_with_holes(spec: mujoco.MjSpec, terrain: Terrain) -> mujoco.MjModel:
+    """The model of ``spec`` with its ``floor`` made of the terrain's cells (the kinematic sim's
+    map, ``freegait_sim.terrain``) and ground at z = 0 around the map (four boxes), as the
+    kinematic sim has outside its map. The floor is a height field with a point at each cell's
+    corners, edges' middles and centre: a ground cell is flat at z = 0 over the whole of it (the
+    points on its edges are ground), a hole is a pit down to ``HOLE_DEPTH`` at its centre, its
+    walls sloping from its edges. So a foot whose centre is over ground stands on flat ground,
+    and one over a hole slides into the pit (a foot wider than the hole wedges in it)."""
+    res, (rows, cols) = terrain.resolution, terrain.holes.shape
+    g = np.pad(~terrain.holes, 1, constant_values=True)  # g[r + 1, c + 1]: cell (r, c) is ground
+    ground = np.empty((2 * rows + 1, 2 * cols + 1), dtype=bool)
+    ground[1::2, 1::2] = ~terrain.holes  # the cells' centres
+    ground[0::2, 1::2] = g[:-1, 1:-1] | g[1:, 1:-1]  # the middles of the edges along x
+    ground[1::2, 0::2] = g[1:-1, :-1] | g[1:-1, 1:]  # the middles of the edges along y
+    ground[0::2, 0::2] = g[:-1, :-1] | g[1:, :-1] | g[:-1, 1:] | g[1:, 1:]  # the corners
+    (ex, ey) = half = np.array([cols, rows]) * res / 2.0
+    (cx, cy) = np.array(terrain.origin) + half
+    spec.add_hfield(
+        name="terrain", nrow=ground.shape[0], ncol=ground.shape[1],
+        size=[ex, ey, HOLE_DEPTH, 0.01], userdata=ground.astype(np.float32).ravel(),
+    )  # fmt: skip
+    floor = spec.geom("floor")
+    floor.type, floor.hfieldname = mujoco.mjtGeom.mjGEOM_HFIELD, "terrain"
+    floor.pos = [cx, cy, -HOLE_DEPTH]
+    far, thick = 100.0, 0.05  # the boxes' reach and half thickness [m]
+    for x, y, sx, sy in (
+        (cx - ex - far, cy, far, ey + 2 * far), (cx + ex + far, cy, far, ey + 2 * far),
+        (cx, cy - ey - far, ex, far), (cx, cy + ey + far, ex, far),
+    ):  # fmt: skip
+        spec.worldbody.add_geom(
+            type=mujoco.mjtGeom.mjGEOM_BOX, size=[sx, sy, thick], pos=[x, y, -thick],
+            contype=floor.contype, conaffinity=floor.conaffinity, friction=floor.friction,
+        )  # fmt: skip
+    return spec.compile()
+
+
 class Body:
     """The model and its state, with each leg's mounting and link lengths read from the model.
 
@@ -55,9 +96,12 @@ class Body:
         foot_radius: radius of the foot spheres [m].
     """
 
-    def __init__(self, path: Path | None = None) -> None:
+    def __init__(self, path: Path | None = None, terrain: Terrain | None = None) -> None:
         path = path or MODEL
-        self.model = mujoco.MjModel.from_xml_path(str(path))
+        if terrain is not None and terrain.has_holes:
+            self.model = floor_with_holes(mujoco.MjSpec.from_file(str(path)), terrain)
+        else:
+            self.model = mujoco.MjModel.from_xml_path(str(path))
         self.data = mujoco.MjData(self.model)
         m = self.model
 

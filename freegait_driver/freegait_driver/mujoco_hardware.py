@@ -12,10 +12,16 @@ A slice on the body, stop and go: ``land`` brings the landing feet down (minimum
 ``slice_duration``, the supporting feet back by the planned advance and the stepping feet through
 the air to their landing points, on minimum-jerk profiles (zero speed and acceleration at both
 ends, so the body starts and stops without a jolt), the stepping feet held ``step_height`` up at
-the end. The body stops at every slice: at 0.5 s slices on random headings its deceleration
-tips it onto two feet and the driver stops, at 1 s it does not (docs/hardware.md, "The hexapod
-as a physical body"). A continuous body motion through the slices would allow faster slices; it
-is not built.
+the end. The body stops at every slice: at 0.2 s slices and shorter its deceleration tips it
+onto two feet and the driver stops, at 1 s (the default) every foot that should carry load does
+(docs/hardware.md, "The hexapod as a physical body"). A continuous body motion through the
+slices would allow faster slices; it is not built.
+
+Where the terrain has holes the body's floor has them too (``mujoco_body.floor_with_holes``), and
+at the start of each slice the plan is put where the body stands, with the feet that found no
+ground lifted (``Hexapod.relocate``): the robot's localisation, so that it plans its footholds
+on the floor its feet are on. A foot reads as on the ground until ``contact_memory`` after it
+last carried load, so that one that unloads for a moment is not read as lifted.
 
 Safety is measured, not assumed (``Safety``): over each slice, every ``control_period``, the
 static stability margin of the feet that carry load, the body's tilt and height, each supporting
@@ -63,6 +69,13 @@ class MujocoHardwareParams(SimHardwareParams):
         "the 3 N a foot of the standing body carries: at 0.5 N a foot on the floor under a light "
         "load read as lifted and stopped the driver in 9 of 20 runs of random stable commands; "
         "docs/hardware.md).",
+    )
+    contact_memory: float = param(
+        0.05,
+        "A foot reads as on the ground for this long after it last carried more than "
+        "contact_force [s] (our choice: a foot resting on the floor unloads for moments while "
+        "other feet land; read as lifted, it was not lifted when commanded and the body stalled "
+        "where footholds are scarce; docs/hardware.md).",
     )
     control_period: float = param(
         0.01,
@@ -127,12 +140,13 @@ class MujocoHardware(Hardware):
         self.plan.reset(seed=params.seed)
         self.nominal = self.plan.nominal
         self.workspaces = self.plan.workspaces
-        self.body = body or Body()
+        self.body = body or Body(terrain=self.plan.terrain)
         self.safety = Safety()
         self.watch: Callable[[Body, np.ndarray], None] | None = None
         """Told ``watch(body, contact)`` at every control step, after the safety figures (a
         picture's frames)."""
         self.floor = -STAND_HEIGHT + self.body.foot_radius  # foot centres on the floor, body frame
+        self._loaded_at = np.full(6, -math.inf)  # when each foot last carried load [s, sim time]
         self.targets = self._planned()
         self.body.stand(self.targets)
         self._plant()
@@ -145,7 +159,11 @@ class MujocoHardware(Hardware):
         self._in_slice = False  # land or lift began the slice under way
 
     def _begin(self) -> None:
+        """A slice's first land or lift: the plan is put where the body stands and told which
+        feet found no ground (its footholds on the body's floor), the slice's safety figures
+        start afresh."""
         if not self._in_slice:
+            self.plan.relocate(*self._pose(), ~self._contact())
             self.safety.new_slice()
             self._plant()
             self._in_slice = True
@@ -172,6 +190,7 @@ class MujocoHardware(Hardware):
             data.ctrl[:] = self.body.inverse_kinematics(path(k / controls)).ravel()
             mujoco.mj_step(model, data, per_control)
             contact = self.body.contact_forces() > self.params.contact_force
+            self._loaded_at[contact] = data.time
             self._grounded &= contact
             moved = np.hypot(*(data.site_xpos[self.body.sites][:, :2] - self._planted).T)
             slip = float(moved[self._grounded].max()) if self._grounded.any() else 0.0
@@ -196,9 +215,12 @@ class MujocoHardware(Hardware):
         xmat = d.xmat[self.body.base].reshape(3, 3)
         return d.xpos[self.body.base][:2].copy(), math.atan2(xmat[1, 0], xmat[0, 0])
 
+    def _contact(self) -> np.ndarray:
+        """shape (6,): the feet that read as on the ground (``contact_memory``)."""
+        return self.body.data.time - self._loaded_at <= self.params.contact_memory
+
     def read(self) -> Reading:
-        contact = self.body.contact_forces() > self.params.contact_force
-        return Reading(feet=self.body.feet()[:, :2], contact=contact, twist=self.plan.twist)
+        return Reading(feet=self.body.feet()[:, :2], contact=self._contact(), twist=self.plan.twist)
 
     def land(self, legs: list[int]) -> None:
         """The landing feet come down onto their planned points (minimum-jerk), then the body

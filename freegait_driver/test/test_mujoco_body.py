@@ -1,14 +1,17 @@
 """The MuJoCo body (issue 18, its first part): the model agrees with the kinematic sim's geometry,
-its legs' inverse kinematics is exact, and it stands on six legs and on either tripod."""
+its legs' inverse kinematics is exact, it stands on six legs and on either tripod, and its floor
+has the kinematic sim's holes."""
 
 import math
 
+import mujoco
 import numpy as np
 import pytest
 
-from freegait_driver.mujoco_body import STAND_HEIGHT, Body
+from freegait_driver.mujoco_body import HOLE_DEPTH, STAND_HEIGHT, Body
 from freegait_msgs.robot import TRIPODS
 from freegait_sim.hexapod import HexapodParams
+from freegait_sim.terrain import Terrain
 
 PARAMS = HexapodParams()
 NOMINAL = PARAMS.nominal_points()
@@ -98,3 +101,44 @@ def test_the_stability_margin_on_six_legs_and_on_too_few(body):
     # on feet 1, 2 and 3 alone the centre is behind the line through feet 2 and 3: outside
     front = np.array([True, True, True, False, False, False])
     assert body.stability_margin(front) == pytest.approx(-TRIANGLE_EDGE)
+
+
+def floor_height(body: Body, xy) -> float:
+    """Height of the floor under the world point ``xy`` (a ray from above the body) [m]."""
+    geom = np.zeros(1, dtype=np.int32)
+    start = np.array([*xy, 0.5])
+    return 0.5 - mujoco.mj_ray(body.model, body.data, start, np.array([0.0, 0.0, -1.0]), None,
+                               1, body.base, geom)  # fmt: skip
+
+
+def test_the_floor_has_the_terrains_holes_and_ground_around_it():
+    rng = np.random.default_rng(1)
+    terrain = Terrain(holes=rng.random((40, 30)) < 0.3, resolution=0.01, origin=(0.3, -0.2))
+    body = Body(terrain=terrain)  # beside the body: the rays see the floor
+    mujoco.mj_forward(body.model, body.data)
+    rows, cols = np.nonzero(np.ones_like(terrain.holes))
+    centres = np.column_stack([0.3 + (cols + 0.5) * 0.01, -0.2 + (rows + 0.5) * 0.01])
+    heights = np.array([floor_height(body, xy) for xy in centres])
+    # a hole's centre is HOLE_DEPTH down, a ground cell's at 0, and so is a point near the edge
+    # of a ground cell (flat over the whole of it)
+    assert np.allclose(heights, np.where(terrain.holes.ravel(), -HOLE_DEPTH, 0.0), atol=1e-9)
+    ground = np.flatnonzero(~terrain.holes.ravel())[:20]
+    assert all(floor_height(body, centres[k] + 0.0045) == pytest.approx(0.0) for k in ground)
+    for xy in [(-3.0, 2.0), (0.25, 0.0), (0.7, 0.0), (0.45, 0.25), (0.45, -0.25)]:  # beyond the map
+        assert floor_height(body, xy) == pytest.approx(0.0)
+
+
+def test_a_foot_set_down_over_a_hole_finds_no_ground():
+    # a hole of 3 x 3 cells (3 cm, wider than the 12 mm foot) under leg 1's nominal foot
+    holes = np.zeros((20, 20), dtype=bool)
+    holes[9:12, 9:12] = True
+    origin = (NOMINAL[0, 0] - 0.105, NOMINAL[0, 1] - 0.105)  # the hole's centre at the foot
+    body = Body(terrain=Terrain(holes=holes, resolution=0.01, origin=origin))
+    body.stand(on_floor(body, NOMINAL))
+    body.step(1.0)
+    forces = body.contact_forces()
+    assert forces[0] == 0.0 and np.all(forces[1:] > 0.1)  # leg 1 hangs in the hole
+    flat = Body()
+    flat.stand(on_floor(flat, NOMINAL))
+    flat.step(1.0)
+    assert flat.contact_forces()[0] > 0.1  # on the flat floor the same foot carries load

@@ -12,7 +12,7 @@ import yaml
 
 from freegait_driver.mujoco_hardware import MujocoHardware, MujocoHardwareParams, smooth
 from freegait_driver.node import DriverConfig, implementations
-from freegait_driver.robot import DriverRobot
+from freegait_driver.robot import DriverRobot, UnstableReadingError
 from freegait_msgs.robot import TRIPODS, is_stable
 from freegait_sim.hexapod import HexapodParams
 
@@ -65,13 +65,29 @@ def test_the_tripod_walks_the_body_on_random_headings_and_follows_the_plan():
     assert is_stable(~hardware.read().contact)
 
 
-def test_a_slice_too_fast_for_the_body_tips_it_and_it_falls_short_of_the_plan():
-    # stopping at every slice, 0.3 s slices decelerate the body by about a third of g: it rocks
-    # onto two feet within slices, and walks far less than the plan
-    hardware = MujocoHardware(MujocoHardwareParams(seed=1, slice_duration=0.3, **HEADINGS))
-    measured, _ = tripod_walk(DriverRobot(hardware), 60)
-    assert hardware.safety.min_margin == -math.inf
-    assert np.mean(measured) < 0.025  # against more than 0.035 at the default 1 s
+def test_where_footholds_are_scarce_the_body_walks_on_the_plans_footholds():
+    # the scarce-foothold scenario: the body's floor has the plan's holes (1 cm cells, 30 %)
+    hardware = MujocoHardware(MujocoHardwareParams(seed=3, terrain="random", **HEADINGS))
+    measured, unblocked = tripod_walk(DriverRobot(hardware), 40)
+    assert hardware.safety.falls == 0 and np.mean(measured) > 0.02
+    # the plan is kept where the body stands, so the feet land where it chose: on ground
+    plan = hardware.plan
+    assert np.abs(plan.position - hardware.body.data.xpos[hardware.body.base][:2]).max() < 0.005
+    feet = hardware.body.data.site_xpos[hardware.body.sites]
+    loaded = hardware.body.contact_forces() > hardware.params.contact_force
+    assert not plan.terrain.is_hole(plan._to_world(plan.observe().feet)[loaded]).any()
+    assert np.all(feet[loaded, 2] > hardware.body.foot_radius - 0.002)  # none sunk in a hole
+
+
+def test_a_slice_too_fast_for_the_body_tips_it_and_the_driver_stops():
+    # stopping at every slice, 0.1 s slices decelerate the body by more than g: it rocks onto
+    # two feet, the reading has two neighbours in the air, and the driver stops the robot
+    hardware = MujocoHardware(MujocoHardwareParams(seed=1, slice_duration=0.1, **HEADINGS))
+    robot = DriverRobot(hardware)
+    with pytest.raises(UnstableReadingError, match="in the air: stopped"):
+        tripod_walk(robot, 60)
+    assert hardware.safety.min_margin == -math.inf and hardware.safety.falls == 0
+    assert hardware.plan.observe().slice < 60  # it stopped before the end
 
 
 def test_a_fall_is_counted_and_emergency_stop_holds_the_joints():

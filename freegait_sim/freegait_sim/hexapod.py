@@ -456,6 +456,17 @@ class Hexapod:
         """Body yaw in the world (odom) frame [rad], unwrapped (it counts whole turns)."""
         return self._require_state().yaw
 
+    def relocate(self, position: np.ndarray, yaw: float, lifted: np.ndarray) -> None:
+        """Put the plan in a physical body's measured state: its pose in the world (odom) frame,
+        ``yaw`` taken to the turn nearest the present one (the robot's localisation: the
+        footholds planned from then on are where the body stands), and the legs measured in the
+        air, shape (6,): a leg the plan has down whose foot found no ground is lifted where it
+        is, to land on a foothold at its next landing. Nothing else moves."""
+        s = self._require_state()
+        s.position = np.array(position, dtype=np.float64).reshape(2)
+        s.yaw += (yaw - s.yaw + math.pi) % (2.0 * math.pi) - math.pi
+        s.lifted = s.lifted | np.asarray(lifted, dtype=bool)
+
     @property
     def counters(self) -> dict[str, int]:
         """Interlock and balance counters: rejected_unstable, held, blocked, cancelled_lifts."""

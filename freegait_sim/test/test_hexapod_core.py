@@ -136,6 +136,26 @@ def test_landing_on_the_nearest_valid_foothold():
     assert reward == 0.0
 
 
+def test_relocated_it_plans_from_the_measured_pose_and_relands_a_foot_that_found_no_ground():
+    # The body measured 0.0054 m further on and turned by 2 pi + 0.1 (the yaw keeps its turn);
+    # leg 1's foot, down in the plan, found no ground: it is lifted where it is and lands on the
+    # nearest foothold of the hole map seen from the measured pose.
+    holes = np.zeros((20, 20), dtype=bool)
+    holes[8, 13] = True
+    hexapod = Hexapod(HexapodParams(workspace_shape="disc", body_width=0.168))
+    hexapod.terrain = Terrain(holes=holes, resolution=0.01, origin=(0.0, 0.0))
+    hexapod.reset(seed=0)
+    feet = hexapod.observe().feet.copy()
+    hexapod.relocate([0.0054, 0.0], 2.0 * math.pi + 0.1, up(1))
+    assert hexapod.position == pytest.approx([0.0054, 0.0]) and hexapod.yaw == pytest.approx(0.1)
+    assert hexapod.observe().lifted.tolist() == up(1)
+    assert np.array_equal(hexapod.observe().feet, feet)  # nothing moved
+    hexapod.relocate([0.0054, 0.0], 0.0, np.zeros(6, dtype=bool))  # a lifted leg stays lifted
+    assert hexapod.observe().lifted.tolist() == up(1) and hexapod.yaw == pytest.approx(0.0)
+    # leg 1 at its nominal point (0.1, 0.084) is over world (0.1054, 0.084): ground, it lands
+    assert hexapod.land([1]) == [] and not hexapod.observe().lifted[0]
+
+
 def test_a_step_that_cannot_land_stays_up_and_cancels_neighbour_lifts():
     # Every cell of leg 1's disc is a hole; legs 2 and 3 stand outside the grid (ground).
     hexapod = Hexapod(HexapodParams(workspace_shape="disc"))

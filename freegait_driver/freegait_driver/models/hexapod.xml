@@ -52,6 +52,8 @@
   </default>
 
   <worldbody>
+    <!-- a flat floor; on a terrain with holes mujoco_body.floor_with_holes makes it a height field
+         of the terrain's cells -->
     <geom name="floor" type="plane" size="5 5 0.1" contype="1" conaffinity="1"/>
     <body name="base_link" pos="0 0 0.06">
       <freejoint name="root"/>
