@@ -12,6 +12,7 @@ rosidl_generate_interfaces(${PROJECT_NAME}
   "msg/Reward.msg"
   "msg/GaitState.msg"
   "msg/RuleSet.msg"
+  "msg/Experience.msg"
   DEPENDENCIES std_msgs
 )
 

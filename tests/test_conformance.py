@@ -48,7 +48,7 @@ def test_the_robot_nodes_pass_the_suite(domain_id, package, executable, params):
     finally:
         robot.send_signal(signal.SIGINT)
         out, _ = robot.communicate(timeout=30)
-    assert len(results) == 16 and failed(results) == [], conformance.table(results)
+    assert len(results) == 18 and failed(results) == [], conformance.table(results)
     assert robot.returncode == 0, out
 
 

@@ -1,23 +1,45 @@
-"""Many robots, one learner: each robot's slices are joined apart, all are learned into one rule
-set, and a fleet graph walks (over DDS)."""
+"""Many robots, one learner: each robot's slices are kept apart, all are learned into one rule
+set, none is lost within the experience's history and those beyond it are counted, and a fleet
+graph walks (over DDS)."""
 
 from __future__ import annotations
 
 import signal
 
+import yaml
 from conftest import CONFIG, WATCH_QOS, start_graph
+from diagnostic_msgs.msg import DiagnosticArray
 from rclpy.node import Node
 from rclpy.parameter import Parameter
 
+from freegait_learner.node import DIAGNOSTIC_NAME as LEARNER_DIAGNOSTICS
 from freegait_learner.node import LearnerNode
-from freegait_msgs.contract import HISTORY_QOS, LATCHED_QOS, LEG_STATES, REWARD, RULES, RULES_QOS
-from freegait_msgs.msg import LegStates, Reward, RuleSet
+from freegait_msgs.contract import (
+    DIAGNOSTICS,
+    EXPERIENCE,
+    EXPERIENCE_QOS,
+    LATCHED_QOS,
+    LEG_STATES,
+    REWARD,
+    RULES,
+    RULES_QOS,
+    STREAM_QOS,
+)
+from freegait_msgs.msg import Experience, LegStates, Reward, RuleSet
+
+
+def experience(k: int, margins: list[float], held: bool) -> Experience:
+    """A robot's slice k: from states with these rear margins, held or stepping 1, 4, 5."""
+    executed = [False] * 6 if held else [True, False, False, True, True, False]
+    reward = Reward(slice=k, advance=0.0 if held else 0.02, held=held, executed=executed)
+    return Experience(slice=k, state=LegStates(slice=k, rear_margin=margins), reward=reward,
+                      next_state=LegStates(slice=k + 1, rear_margin=margins))  # fmt: skip
 
 
 def test_the_learner_keeps_each_robots_slices_apart(graph):
     # Two robots with the same slice numbers: robot1 holds every slice (nothing executed), robot2
     # executes each. Learned apart, only robot2's slices reach the rules, each once; mixed, a held
-    # reward would cancel robot2's slice or robot1's states would be learned from.
+    # slice would cancel robot2's or robot1's would be learned from.
     learner = graph.add(
         LearnerNode, parameter_overrides=[Parameter("robots", value="robot1,robot2")]
     )
@@ -26,32 +48,89 @@ def test_the_learner_keeps_each_robots_slices_apart(graph):
         for name in ("robot1", "robot2")
     }
     pubs = {
-        name: (node.create_publisher(LegStates, LEG_STATES, LATCHED_QOS),
-               node.create_publisher(Reward, REWARD, HISTORY_QOS))
+        name: node.create_publisher(Experience, EXPERIENCE, EXPERIENCE_QOS)
         for name, node in robots.items()
-    }  # fmt: skip
+    }
+    states = {name: node.create_publisher(LegStates, LEG_STATES, LATCHED_QOS)
+              for name, node in robots.items()}  # fmt: skip
     increments: list[RuleSet] = []
     robots["robot1"].create_subscription(RuleSet, "/" + RULES, increments.append, RULES_QOS)
-    graph.spin_until(lambda: all(s.get_subscription_count() and r.get_subscription_count()
-                                 for s, r in pubs.values()))  # fmt: skip
+    graph.spin_until(
+        lambda: all(p.get_subscription_count() for p in [*pubs.values(), *states.values()])
+    )
     margins = {
         "robot1": [0.01, 0.02, 0.03, 0.04, 0.05, 0.06],
         "robot2": [0.06, 0.05, 0.04, 0.03, 0.02, 0.01],
     }
-    for k in range(6):
-        for name, (states, rewards) in pubs.items():
-            states.publish(LegStates(slice=k, rear_margin=margins[name]))
-            if k < 5:
-                held = name == "robot1"
-                executed = [False] * 6 if held else [True, False, False, True, True, False]
-                rewards.publish(Reward(slice=k, advance=0.0 if held else 0.02, held=held,
-                                       executed=executed))  # fmt: skip
-        graph.spin_until(lambda k=k: all(s.latest == k for s in learner.streams))
+    for name, pub in states.items():  # a run starts at the robot's leg states
+        pub.publish(LegStates(slice=0, rear_margin=margins[name]))
+    graph.spin_until(lambda: all(s.next == 0 for s in learner.streams))
+    for k in range(5):
+        for name, pub in pubs.items():
+            pub.publish(experience(k, margins[name], held=name == "robot1"))
     graph.spin_until(lambda: all(s.next == 5 for s in learner.streams))
     assert learner.learned == 5  # robot2's five slices, robot1's none
+    assert [(s.held, s.lost) for s in learner.streams] == [(5, 0), (0, 0)]
     assert int(learner.learner.rules.updates[0]) == 5
     graph.spin_until(lambda: len(increments) >= 10)
     assert [m.slice for m in increments[-10:]] == list(range(1, 11))  # one label sequence
+
+
+def test_a_learner_that_falls_behind_beyond_the_history_counts_what_it_lost(graph):
+    # The learner takes slice 0, then is held back while the robot runs 1200 more slices: the
+    # history keeps the newest 1000 (EXPERIENCE_QOS), so it learns slices 201 to 1200 and counts
+    # the 200 it never got as lost, in its diagnostics too (never silently).
+    learner = graph.add(LearnerNode)
+    robot = graph.add(Node, node_name="fake")
+    pub = robot.create_publisher(Experience, EXPERIENCE, EXPERIENCE_QOS)
+    states = robot.create_publisher(LegStates, LEG_STATES, LATCHED_QOS)
+    graph.spin_until(lambda: pub.get_subscription_count() and states.get_subscription_count())
+    margins = [0.01, 0.02, 0.03, 0.04, 0.05, 0.06]
+    states.publish(LegStates(slice=0, rear_margin=margins))
+    graph.spin_until(lambda: learner.next == 0)
+    pub.publish(experience(0, margins, held=False))
+    graph.spin_until(lambda: learner.next == 1)
+    graph.executor.remove_node(learner)
+    for k in range(1, 1201):
+        pub.publish(experience(k, margins, held=False))
+    graph.executor.add_node(learner)
+    graph.spin_until(lambda: learner.next == 1201, timeout=60)
+    stream = learner.streams[0]
+    assert (stream.lost, learner.learned) == (200, 1 + 1000)
+    statuses: list = []
+    robot.create_subscription(DiagnosticArray, DIAGNOSTICS, lambda m: statuses.extend(m.status),
+                              STREAM_QOS)  # fmt: skip
+    graph.spin_until(lambda: any(s.name == LEARNER_DIAGNOSTICS for s in statuses))
+    status = next(s for s in statuses if s.name == LEARNER_DIAGNOSTICS)
+    values = {kv.key: kv.value for kv in status.values}
+    assert values["robot: slices lost"] == "200" and "200 slices lost" in status.message
+
+
+def test_a_lockstep_fleet_of_four_loses_no_slice(graph, tmp_path):
+    # Four lockstep robots and their gaits as processes, the learner in this process: the robots
+    # wait for nobody and outrun it on two cores, yet it learns every slice they executed.
+    robots_only = tmp_path / "robots.yaml"
+    fleet = yaml.safe_load((CONFIG / "graph_fleet.yaml").read_text())
+    fleet["nodes"] = [n for n in fleet["nodes"] if not n.get("fleet")]
+    robots_only.write_text(yaml.safe_dump(fleet))
+    names = ",".join(f"robot{i}" for i in range(1, 5))
+    learner = graph.add(LearnerNode, parameter_overrides=[Parameter("robots", value=names)])
+    launcher = start_graph(robots_only, CONFIG / "experiment.yaml", domain=graph.domain,
+                           extra=("--robots", "4"))  # fmt: skip
+    try:
+        graph.spin_until(lambda: all(s.latest >= 300 for s in learner.streams), timeout=120)
+        lag = max(s.lag for s in learner.streams)
+    finally:
+        launcher.send_signal(signal.SIGINT)
+        out, _ = launcher.communicate(timeout=60)
+    assert launcher.returncode == 0, out
+    # the robots are gone: the learner drains what they left, up to each one's last slice
+    graph.spin_until(lambda: all(s.next == s.latest for s in learner.streams), timeout=60)
+    executed = sum(s.latest - s.first for s in learner.streams)
+    assert [s.first for s in learner.streams] == [0] * 4 and executed >= 1200
+    assert all(s.lost == 0 for s in learner.streams)
+    assert learner.learned + sum(s.held for s in learner.streams) == executed
+    print(f"learner lag when the robots reached slice 300: up to {lag} slices")
 
 
 def test_a_fleet_of_two_walks_and_learns_into_one_rule_set(graph):

@@ -24,7 +24,8 @@ from freegait_learner.node import DIAGNOSTIC_NAME as LEARNER_DIAGNOSTICS
 from freegait_learner.node import LearnerNode
 from freegait_learner.partial_rules import RuleSet as CoreRules
 from freegait_msgs.contract import (
-    HISTORY_QOS,
+    EXPERIENCE,
+    EXPERIENCE_QOS,
     LATCHED_QOS,
     LEG_STATES,
     REWARD,
@@ -33,7 +34,7 @@ from freegait_msgs.contract import (
     RULES_SNAPSHOT,
     STREAM_QOS,
 )
-from freegait_msgs.msg import LegStates, Reward, RuleSet
+from freegait_msgs.msg import Experience, LegStates, Reward, RuleSet
 from freegait_msgs.robot import up_mask
 from freegait_sim.node import SimNode
 
@@ -186,20 +187,38 @@ def test_the_learning_graph_goes_on_with_its_rules_when_the_sim_restarts(graph):
     assert int(learner.learner.rules.updates[0]) == updates + learner.next
 
 
+def experience(k: int, held: bool = False) -> Experience:
+    """A robot's slice k, held or stepping legs 1, 4 and 5."""
+    executed = [False] * 6 if held else [True, False, False, True, True, False]
+    return Experience(
+        slice=k, state=LegStates(slice=k, rear_margin=[0.01] * 6),
+        reward=Reward(slice=k, held=held, executed=executed),
+        next_state=LegStates(slice=k + 1, rear_margin=[0.01] * 6),
+    )  # fmt: skip
+
+
+def a_robot(graph, learner):
+    """A robot of the test's: its leg states and experience publishers, once the learner
+    matched both."""
+    robot = graph.add(Node, node_name="robot")
+    states = robot.create_publisher(LegStates, LEG_STATES, LATCHED_QOS)
+    slices = robot.create_publisher(Experience, EXPERIENCE, EXPERIENCE_QOS)
+    graph.spin_until(lambda: states.get_subscription_count() and slices.get_subscription_count())
+    return robot, states, slices
+
+
 def test_the_learner_passes_held_slices_with_empty_increments(graph):
     # A held slice executed no command (realtime: nobody answered in time): nothing to learn,
     # but the gait waits for the rules of the next slice, so they must come.
     learner = graph.add(LearnerNode)
-    robot = graph.add(Node, node_name="robot")
-    states = robot.create_publisher(LegStates, LEG_STATES, LATCHED_QOS)
-    rewards = robot.create_publisher(Reward, REWARD, HISTORY_QOS)
+    robot, states, slices = a_robot(graph, learner)
     increments: list[RuleSet] = []
     robot.create_subscription(RuleSet, RULES, increments.append, RULES_QOS)
-    graph.spin_until(lambda: states.get_subscription_count() and rewards.get_subscription_count())
     graph.spin_until(lambda: robot.count_publishers(RULES) > 0)
+    states.publish(LegStates(slice=0))  # the run starts
+    graph.spin_until(lambda: learner.next == 0)
     for k in range(5):
-        states.publish(LegStates(slice=k))
-        rewards.publish(Reward(slice=k, held=True))
+        slices.publish(experience(k, held=True))
         graph.spin_until(lambda k=k: learner.next == k + 1)
     graph.spin_until(lambda: len(increments) == 5)
     assert [m.slice for m in increments] == [1, 2, 3, 4, 5]
@@ -207,23 +226,18 @@ def test_the_learner_passes_held_slices_with_empty_increments(graph):
     assert int(learner.learner.rules.updates[0]) == 0  # nothing learned
 
 
-def test_slices_whose_leg_states_never_came_are_skipped_and_counted(graph):
-    # A learner that falls behind a robot that does not wait for it (a fleet) loses leg states
-    # (latched, depth 1): the slices they open or close cannot be learned. It goes on with the
-    # next one it can learn, and its diagnostics say how many it lost.
+def test_slices_whose_experience_never_came_are_counted_as_lost(graph):
+    # Slices 1 and 2 never reach the learner (dropped beyond the history of a robot that did not
+    # wait for it): it learns 0 and 3, counts two lost, and its diagnostics say so (WARN).
     learner = graph.add(LearnerNode)
-    robot = graph.add(Node, node_name="robot")
+    _, states, slices = a_robot(graph, learner)
     watch = graph.add(Driver)
-    states = robot.create_publisher(LegStates, LEG_STATES, LATCHED_QOS)
-    rewards = robot.create_publisher(Reward, REWARD, HISTORY_QOS)
-    graph.spin_until(lambda: states.get_subscription_count() and rewards.get_subscription_count())
-    for k in (0, 1, 3, 4):  # the leg states of slice 2 never come
-        states.publish(LegStates(slice=k, rear_margin=[0.01] * 6))
-        graph.spin_until(lambda k=k: learner.streams[0].latest == k)
-    for k in range(4):
-        rewards.publish(Reward(slice=k, executed=[True, False, False, True, True, False]))
+    states.publish(LegStates(slice=0, rear_margin=[0.01] * 6))
+    graph.spin_until(lambda: learner.next == 0)
+    for k in (0, 3):
+        slices.publish(experience(k))
     graph.spin_until(lambda: learner.next == 4)
-    assert learner.learned == 2  # slices 0 and 3; 1 and 2 lost
+    assert learner.learned == 2 and learner.streams[0].lost == 2
 
     def reported() -> bool:
         status = watch.diagnostics.get(LEARNER_DIAGNOSTICS)

@@ -36,6 +36,8 @@ def test_recorded_bag_holds_every_slice_and_reads_back(graph, tmp_path):
     with Reader(bag) as reader:  # a rosbag2 bag: metadata, MCAP storage, the types' definitions
         types = {c.topic: c.msgtype for c in reader.connections}
     assert types["/freegait/leg_states"] == "freegait_msgs/msg/LegStates"
+    assert types["/freegait/experience"] == "freegait_msgs/msg/Experience"
+    assert s["counts"]["/freegait/experience"] >= 39  # every slice's (the last may follow the stop)
     assert types["/tf"] == "tf2_msgs/msg/TFMessage"
     assert (bag / "metadata.yaml").exists() and list(bag.glob("*.mcap"))
     # what bag_plot draws is what the graph did

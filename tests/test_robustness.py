@@ -26,6 +26,8 @@ from freegait_learner.node import LearnerNode
 from freegait_msgs.contract import (
     CMD_VEL,
     COMMAND_QOS,
+    EXPERIENCE,
+    EXPERIENCE_QOS,
     HISTORY_QOS,
     LATCHED_QOS,
     LEG_STATES,
@@ -35,7 +37,7 @@ from freegait_msgs.contract import (
     RULES_SNAPSHOT,
     STEP_COMMAND,
 )
-from freegait_msgs.msg import LegStates, Reward, RuleSet, StepCommand
+from freegait_msgs.msg import Experience, LegStates, Reward, RuleSet, StepCommand
 from freegait_msgs.robot import is_stable
 from freegait_sim.node import SimNode
 
@@ -63,6 +65,7 @@ class Fuzzer(Node):
             STEP_COMMAND: self.create_publisher(StepCommand, STEP_COMMAND, HISTORY_QOS),
             LEG_STATES: self.create_publisher(LegStates, LEG_STATES, LATCHED_QOS),
             REWARD: self.create_publisher(Reward, REWARD, HISTORY_QOS),
+            EXPERIENCE: self.create_publisher(Experience, EXPERIENCE, EXPERIENCE_QOS),
             RULES: self.create_publisher(RuleSet, RULES, RULES_QOS),
             RULES_SNAPSHOT: self.create_publisher(RuleSet, RULES_SNAPSHOT, LATCHED_QOS),
         }
@@ -117,6 +120,14 @@ class Fuzzer(Node):
             blocked=bool(self.rng.random() < 0.5), held=bool(self.rng.random() < 0.5),
             executed=self.up(),
         )  # fmt: skip
+
+    def _freegait_experience(self) -> Experience:
+        k = self.slice_() if self.rng.random() < 0.5 else self.live  # the live slice, or fuzz
+        state, reward = self._freegait_leg_states(), self._freegait_reward()
+        after = self._freegait_leg_states()
+        if self.rng.random() < 0.5:  # one slice throughout: only the values are fuzzed
+            state.slice, reward.slice, after.slice = k, k, k + 1
+        return Experience(slice=k, state=state, reward=reward, next_state=after)
 
     def _rule_set(self, snapshot: bool) -> RuleSet:
         n = int(self.rng.choice([0, 1, 40]))

@@ -138,6 +138,12 @@ class MujocoHardware(Hardware):
         self.params = params
         self.plan = Hexapod(params.hexapod())
         self.plan.reset(seed=params.seed)
+        # the body is set down on footholds: a foot of the plan's first posture over a hole (the
+        # plan stands anywhere) is put on the nearest foothold, or kept up if there is none
+        over = self.plan.terrain.is_hole(self.plan.observe().feet)  # the plan starts at the origin
+        if over.any():
+            self.plan.relocate(self.plan.position, self.plan.yaw, over)
+            self.plan.land([i + 1 for i in np.flatnonzero(over)])
         self.nominal = self.plan.nominal
         self.workspaces = self.plan.workspaces
         self.body = body or Body(terrain=self.plan.terrain)

@@ -14,7 +14,7 @@ from freegait_driver.mujoco_hardware import MujocoHardware, MujocoHardwareParams
 from freegait_driver.node import DriverConfig, implementations
 from freegait_driver.robot import DriverRobot, UnstableReadingError
 from freegait_msgs.robot import TRIPODS, is_stable
-from freegait_sim.hexapod import HexapodParams
+from freegait_sim.hexapod import Hexapod, HexapodParams
 
 PKG = Path(__file__).resolve().parent.parent
 HEADINGS = {"initial_posture": "random", "heading_mean_slices": 20.0}
@@ -77,6 +77,15 @@ def test_where_footholds_are_scarce_the_body_walks_on_the_plans_footholds():
     loaded = hardware.body.contact_forces() > hardware.params.contact_force
     assert not plan.terrain.is_hole(plan._to_world(plan.observe().feet)[loaded]).any()
     assert np.all(feet[loaded, 2] > hardware.body.foot_radius - 0.002)  # none sunk in a hole
+    # the plan's first posture stands anywhere; the body is set down on footholds (seed 5 has
+    # feet 3 and 5 over holes in the plan's first posture)
+    first = Hexapod(HexapodParams(terrain="random", **HEADINGS))
+    first.reset(seed=5)
+    assert first.terrain.is_hole(first.observe().feet).tolist() == [0, 0, 1, 0, 1, 0]
+    hardware = MujocoHardware(MujocoHardwareParams(seed=5, terrain="random", **HEADINGS))
+    state = hardware.plan.observe()
+    assert not hardware.plan.terrain.is_hole(state.feet[~state.lifted]).any()
+    assert hardware.read().contact.sum() >= 5  # one may have found no foothold and stay up
 
 
 def test_a_slice_too_fast_for_the_body_tips_it_and_the_driver_stops():

@@ -28,7 +28,7 @@ from rosbags.typesys import Stores, get_types_from_msg, get_typestore
 from tf2_msgs.msg import TFMessage
 
 from freegait_msgs import contract
-from freegait_msgs.msg import GaitState, LegStates, Reward, RuleSet, StepCommand
+from freegait_msgs.msg import Experience, GaitState, LegStates, Reward, RuleSet, StepCommand
 from freegait_msgs.node_main import stop_on_signal
 
 TOPICS = {
@@ -36,6 +36,7 @@ TOPICS = {
     contract.LEG_STATES: (LegStates, contract.LATCHED_QOS),
     contract.STEP_COMMAND: (StepCommand, contract.HISTORY_QOS),
     contract.REWARD: (Reward, contract.HISTORY_QOS),
+    contract.EXPERIENCE: (Experience, contract.EXPERIENCE_QOS),
     contract.GAIT_STATE: (GaitState, contract.STREAM_QOS),
     contract.RULES: (RuleSet, contract.RULES_QOS),
     contract.RULES_SNAPSHOT: (RuleSet, contract.LATCHED_QOS),

@@ -1,8 +1,9 @@
 """The learner node: learns partial rules from the graph's slices and publishes them (SPEC §3, §4).
 
-For each slice k of a robot it joins, by slice index, the leg states of k, the reward of k (with
-the command the robot executed in k) and the leg states of k + 1 (the next situation), updates the
-rules, and publishes the increment on ``freegait/rules`` (plus a full snapshot, latched, on
+For each slice k of a robot it takes the robot's experience of k (the leg states of k, the reward
+of k with the command the robot executed in k, and the leg states of k + 1, the next situation:
+``freegait/experience``, one message a slice, kept in a history of 1000), updates the rules, and
+publishes the increment on ``freegait/rules`` (plus a full snapshot, latched, on
 ``freegait/rules/snapshot`` at start, after a reset, at the start of a new run and every
 ``snapshot_every`` slices). A slice index that goes back to 0 (the robot driver restarted) starts
 a new run with the rules learned so far. Unusable messages are dropped and counted
@@ -18,6 +19,7 @@ whose increments are labelled by their count (the gait nodes act with the latest
 from __future__ import annotations
 
 import sys
+from collections import deque
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -38,17 +40,17 @@ from freegait_learner.partial_rules import (
 from freegait_msgs import checks
 from freegait_msgs.contract import (
     DIAGNOSTICS,
-    HISTORY_QOS,
+    EXPERIENCE,
+    EXPERIENCE_QOS,
     LATCHED_QOS,
     LEG_STATES,
-    REWARD,
     RULES,
     RULES_QOS,
     RULES_SNAPSHOT,
     STREAM_QOS,
     TAKE_ALL_QOS,
 )
-from freegait_msgs.msg import LegStates, Reward, RuleSet
+from freegait_msgs.msg import Experience, LegStates, RuleSet
 from freegait_msgs.node_main import QUIET, InputGuard, declare_parameters, diagnostics, run_node
 from freegait_msgs.params import param
 from freegait_msgs.robot import up_mask
@@ -83,59 +85,82 @@ DIAGNOSTIC_NAME = "freegait_learner: learner"
 
 
 class Stream:
-    """One robot's slices, joined for learning: its leg states and rewards by slice, the next
-    slice to learn from, and what tells its restarts (a new run) from foreign messages."""
+    """One robot's slices for learning: its experience, one whole slice a message (no join), the
+    next slice to learn from, the robot's newest slice (its leg states: the learner's lag), and
+    what tells its restarts (a new run) from foreign messages."""
 
     def __init__(self, node: LearnerNode, namespace: str) -> None:
         self.node = node
         prefix = f"/{namespace.strip('/')}/" if namespace else ""
         self.name = namespace or "robot"
-        self.states_topic, self.reward_topic = prefix + LEG_STATES, prefix + REWARD
-        self.states: dict[int, LegStates] = {}
-        self.rewards: dict[int, Reward] = {}
+        self.topic, self.states_topic = prefix + EXPERIENCE, prefix + LEG_STATES
         self.next: int | None = None  # the next slice to learn from
-        self.latest = -1  # the slice of the leg states received last
+        self.latest = -1  # the slice of the robot's newest leg states
         self.first = 0  # the first slice of the run
         self.robot: set[bytes] = set()  # publishers of the leg states when the run started
         self.restart: LegStates | None = None  # slice 0 while the run's robot still publishes
+        self.early: deque[Experience] = deque(maxlen=EXPERIENCE_QOS.depth)
+        """The new run's slices while its restart waits."""
         self.next_last_second: int | None = None  # self.next a second ago
-        self.lost = 0  # slices skipped: their leg states or the next ones never came
+        self.lost = 0  # slices never received (dropped beyond the experience's history)
+        self.held = 0  # slices the robot held (nothing executed: nothing to learn)
+        node.create_subscription(Experience, self.topic, self.on_experience, EXPERIENCE_QOS)
         node.create_subscription(LegStates, self.states_topic, self.on_states, TAKE_ALL_QOS)
-        node.create_subscription(Reward, self.reward_topic, self.on_reward, HISTORY_QOS)
+
+    @property
+    def lag(self) -> int:
+        """Slices the robot is ahead of the learner: its newest leg states' slice less the next
+        slice to learn from (0 in lockstep, where the robot waits for the gait)."""
+        return max(self.latest - (self.next or 0), 0) if self.next is not None else 0
 
     def on_states(self, msg: LegStates) -> None:
-        if self.states.get(msg.slice) == msg:
-            return  # the same state again (a lockstep robot repeats one that waits)
-        reason = checks.leg_states(msg) or self.state_order(msg)
+        """The robot's newest slice (leg states are latched with depth 1: the newest is always
+        there, which gives the lag) and its runs: a run starts at the first leg states (the
+        gait acts on them with the snapshot published then), and going back to slice 0 is the
+        robot's restart once the publishers of its run are gone; a slice far ahead is not the
+        robot's."""
+        reason = checks.leg_states(msg)
+        far = self.next is not None and msg.slice > self.known() + checks.SLICE_WINDOW
+        if reason is None and far:
+            reason = f"slice {msg.slice} far ahead of {self.known()}"
         if not self.node.inputs.accept(self.states_topic, reason):
             return
         if self.next is not None and msg.slice < self.next:  # back to 0: a new run?
+            if msg.slice != 0:
+                return  # a state of this run's again (a lockstep robot repeats one that waits)
             if not self.restarted():
                 self.restart = msg  # kept until this run's robot is gone (checked every second)
                 return
             self.new_run()
-        self.take_states(msg)
-
-    def state_order(self, msg: LegStates) -> str | None:
-        """Why these leg states cannot be learned from (None: they can). A run starts at slice 0:
-        going back to 0 may be a new run; a slice seen already, behind the one to learn next, or
-        far ahead of it is not the robot's."""
+        self.latest = max(self.latest, msg.slice)
         if self.next is None:
-            return None
-        if msg.slice in self.states:
-            return f"slice {msg.slice} again"
-        if msg.slice == 0:
-            return None
-        if msg.slice < self.next:
-            return f"slice {msg.slice}, already learned up to {self.next}"
-        if msg.slice > self.next + checks.SLICE_WINDOW:
-            return f"slice {msg.slice} far ahead of {self.next}"
-        return None
+            self.start(msg.slice)
+
+    def known(self) -> int:
+        """The furthest slice of this robot the learner has seen."""
+        return max(self.latest, self.next or 0)
+
+    def on_experience(self, msg: Experience) -> None:
+        reason = checks.experience(msg)
+        if reason is None and self.restart is not None:
+            self.early.append(msg)  # the new run's, taken once its restart is
+            return
+        if reason is None and self.next is None:
+            self.start(msg.slice)  # the robot's history came before its leg states
+        elif reason is None and msg.slice < self.next == self.first:
+            self.next = self.first = msg.slice  # the run's slices from before this learner came
+        if reason is None:
+            if msg.slice < self.next:
+                reason = f"slice {msg.slice}, already learned up to {self.next}"
+            elif msg.slice > self.known() + checks.SLICE_WINDOW:
+                reason = f"slice {msg.slice} far ahead of {self.known()}"
+        if self.node.inputs.accept(self.topic, reason):
+            self.take(msg)
 
     def restarted(self) -> bool:
-        """Whether none of the publishers of this run's leg states is left: a state for slice 0
-        while the robot of the run still publishes is not its restart. (rclpy gives no message
-        its publisher, so the graph tells.)"""
+        """Whether none of the publishers of this run's leg states is left: slice 0 while the
+        robot of the run still publishes is not its restart. (rclpy gives no message its
+        publisher, so the graph tells.)"""
         return not (self.robot & self.publishers())
 
     def publishers(self) -> set[bytes]:
@@ -143,66 +168,35 @@ class Stream:
         return {bytes(i.endpoint_gid) for i in infos}
 
     def new_run(self) -> None:
-        """The robot restarted: a new run, with the rules learned so far; what was left of the old
-        run is not learned from."""
+        """The robot restarted: a new run, with the rules learned so far."""
         self.node.get_logger().info(f"{self.name}: slice went back to 0: new run, rules kept")
-        for table in (self.states, self.rewards):
-            table.clear()
-        self.next, self.restart = None, None
+        self.next, self.restart, self.latest = None, None, -1
 
-    def take_states(self, msg: LegStates) -> None:
-        if self.next is None:  # the first slice of a run: learning starts here
-            self.next, self.robot, self.first = msg.slice, self.publishers(), msg.slice
-            for table in (self.states, self.rewards):  # the topics' history from before it
-                for k in [k for k in table if k < self.next]:
-                    del table[k]
-            self.node.new_run(self)
-        self.states[msg.slice] = msg
-        self.latest = msg.slice
-        self.node.learn_ready_slices(self)
+    def start(self, slice_: int) -> None:
+        """A run starts at ``slice_``: learning starts here."""
+        self.next, self.robot, self.first = slice_, self.publishers(), slice_
+        self.node.new_run(self)
 
-    def on_reward(self, msg: Reward) -> None:
-        """The robot's report of what it executed in a slice, and what came of it: the learner
-        joins on it (never on the step commands on the topic, which a robot may refuse, or receive
-        late or from someone else)."""
-        if self.next is not None and msg.slice < self.first:
-            return  # the topic's history from before this run (rewards are kept for late joiners)
-        reason = checks.reward(msg)
-        if reason is None and self.next is not None:
-            if msg.slice < self.next or msg.slice in self.rewards:
-                reason = f"reward of slice {msg.slice} again"
-            elif msg.slice > self.next + checks.SLICE_WINDOW:
-                reason = f"reward of slice {msg.slice}, far ahead of {self.next}"
-        if self.node.inputs.accept(self.reward_topic, reason):
-            self.rewards[msg.slice] = msg
-            self.node.learn_ready_slices(self)
-
-    def ready(self):
-        """The slices learnable from now, in order: (slice, what to do with it) with "learn",
-        "held" (nothing executed), "lost" (its leg states or the next ones never came); stops at
-        the first slice still waiting for a message."""
-        while self.next is not None:
-            k = self.next
-            reward = self.rewards.get(k)
-            if any(j not in self.states and self.latest > j for j in (k, k + 1)):
-                yield k, "lost"
-            elif reward is not None and reward.held:
-                yield k, "held"
-            elif reward is not None and k + 1 in self.states:
-                yield k, "learn"
-            else:
-                return
-            for table in (self.states, self.rewards):
-                table.pop(k, None)
-            self.next = k + 1
+    def take(self, msg: Experience) -> None:
+        """Learn the slice; the slices between the last one learned and it never came (dropped
+        beyond the history: the learner fell that far behind) and are counted as lost."""
+        if msg.slice > self.next:
+            self.node.lose(self, msg.slice - self.next)
+        self.next = msg.slice + 1
+        self.node.learn_from(self, msg)
 
     def every_second(self) -> bool:
         """Take a restart that waited for the old robot to go; return whether no slice passed in
         the last second."""
         if self.restart is not None and self.restarted():
-            restart = self.restart
+            restart, early = self.restart, self.early
             self.new_run()
-            self.take_states(restart)
+            self.early = deque(maxlen=EXPERIENCE_QOS.depth)
+            self.latest = restart.slice
+            self.start(restart.slice)
+            for msg in early:
+                if msg.slice >= self.next:
+                    self.take(msg)
         idle = self.next is not None and self.next == self.next_last_second
         self.next_last_second = self.next
         return idle
@@ -283,55 +277,57 @@ class LearnerNode(Node):
         if not self.fleet or not self.count:
             self.publish_snapshot(stream)
 
-    def learn_ready_slices(self, stream: Stream) -> None:
-        """Learn from each of the robot's slices whose three messages have arrived (its leg
-        states, its reward with the command executed, the next leg states) and publish the
-        increment (empty when not learning: the gait waits for it). A slice with nothing to learn
-        from is passed with an empty increment: the robot held (no command executed: refused as
-        unstable, or missed in realtime mode), or its leg states or those of the next slice never
-        came (realtime mode can overwrite them)."""
-        for k, kind in stream.ready():
-            changed, removed = [], []
-            if kind != "learn":  # the robot's slices break here (n_step: the waiting ones go)
-                self.learner.cut(stream.name)
-            if kind == "lost":
-                stream.lost += 1
-                self.get_logger().warn(
-                    f"{stream.name}: leg states of slice {k} or {k + 1} lost: slice {k} skipped",
-                    throttle_duration_sec=1.0,
-                )
-            elif kind == "learn" and self.config.learn:
-                changed, removed = self.learn_slice(stream, k)
-                self.learned += 1
-            self.count += 1
-            label = self.count if self.fleet else k + 1  # the rules to act on slice k + 1
-            if (
-                self.config.learn
-                and self.config.save_every
-                and self.config.rules_file
-                and label % self.config.save_every == 0
-            ):
-                self.save()  # before the rules go out: whatever acted on them is in the file
-            stamp = self.get_clock().now().to_msg()
-            self.pub_rules.publish(
-                rule_set_msg(self.learner.rules, self.params, label, stamp, changed, removed)
-            )
-            if self.config.snapshot_every and label % self.config.snapshot_every == 0:
-                self.publish_snapshot(stream, label)
+    def lose(self, stream: Stream, count: int) -> None:
+        """``count`` slices of the robot before the one taken now never came: counted, warned
+        of, and its n-step targets cut there."""
+        stream.lost += count
+        self.learner.cut(stream.name)
+        self.get_logger().warn(
+            f"{stream.name}: {count} slices before slice {stream.next - 1} never came (the "
+            "learner fell behind beyond the experience's history): not learned",
+            throttle_duration_sec=1.0,
+        )
 
-    def learn_slice(self, stream: Stream, k: int) -> tuple[list[int], list[int]]:
-        """Update the rules from the robot's slice ``k``; return the ids changed (updated or
-        created) and removed."""
-        lr, state, following = self.learner, stream.states[k], stream.states[k + 1]
-        reward = stream.rewards[k]
-        executed = up_mask(reward.executed)  # one of the 18: checks.reward
+    def learn_from(self, stream: Stream, msg: Experience) -> None:
+        """Learn from one executed slice of the robot and publish the increment (empty when not
+        learning: the gait waits for it). A slice the robot held (nothing executed: refused as
+        unstable, or missed in realtime mode) is passed with an empty increment, so the gait is
+        never left waiting."""
+        changed, removed = [], []
+        if msg.reward.held:  # the robot's slices break here (n_step: the waiting ones go)
+            stream.held += 1
+            self.learner.cut(stream.name)
+        elif self.config.learn:
+            changed, removed = self.learn_slice(stream, msg)
+            self.learned += 1
+        self.count += 1
+        label = self.count if self.fleet else msg.slice + 1  # the rules to act on the next slice
+        if (
+            self.config.learn
+            and self.config.save_every
+            and self.config.rules_file
+            and label % self.config.save_every == 0
+        ):
+            self.save()  # before the rules go out: whatever acted on them is in the file
+        stamp = self.get_clock().now().to_msg()
+        self.pub_rules.publish(
+            rule_set_msg(self.learner.rules, self.params, label, stamp, changed, removed)
+        )
+        if self.config.snapshot_every and label % self.config.snapshot_every == 0:
+            self.publish_snapshot(stream, label)
+
+    def learn_slice(self, stream: Stream, msg: Experience) -> tuple[list[int], list[int]]:
+        """Update the rules from one executed slice of the robot; return the ids changed
+        (updated or created) and removed."""
+        lr, state, following = self.learner, msg.state, msg.next_state
+        executed = up_mask(msg.reward.executed)  # one of the 18: checks.experience
         kind = self.params.features
         lr.observe(
             situation(kind, state.lifted, state.rear_margin),
             int(np.flatnonzero(ACTIONS == executed)[0]),
         )
         lr.learn(
-            reward.advance,
+            msg.reward.advance,
             situation(kind, following.lifted, following.rear_margin),
             self.rng,
             stream.name,
@@ -363,14 +359,15 @@ class LearnerNode(Node):
         }
         for stream in self.streams:
             values[f"{stream.name}: next slice"] = stream.next
-            values[f"{stream.name}: lag [slices]"] = max(stream.latest - (stream.next or 0), 0)
+            values[f"{stream.name}: lag [slices]"] = stream.lag
+            values[f"{stream.name}: slices held"] = stream.held
             values[f"{stream.name}: slices lost"] = stream.lost
         values |= self.inputs.counts
         dropped = sum(self.inputs.counts.values())
         problems = [f"{dropped} inputs dropped"] if dropped else []
         lost = sum(stream.lost for stream in self.streams)
         if lost:
-            problems.append(f"{lost} slices lost (their leg states never came), not learned")
+            problems.append(f"{lost} slices lost (their experience never came), not learned")
         self.pub_diag.publish(diagnostics(self, DIAGNOSTIC_NAME, values, problems))
 
     def publish_snapshot(self, stream: Stream, label: int | None = None) -> None:

@@ -84,6 +84,19 @@ def reward(msg) -> str | None:
     return stable_up_set(msg.executed)
 
 
+def experience(msg) -> str | None:
+    """A ``freegait_msgs/Experience`` a learner can learn from: its leg states and reward usable,
+    and all of the one slice."""
+    for part, check in (("state", leg_states), ("reward", reward), ("next state", leg_states)):
+        reason = check(getattr(msg, part.replace(" ", "_")))
+        if reason is not None:
+            return f"{part}: {reason}"
+    slices = (msg.slice, msg.state.slice, msg.reward.slice, msg.next_state.slice - 1)
+    if len(set(slices)) != 1:
+        return f"slices {slices[:3]} and next {msg.next_state.slice} are not of one slice"
+    return None
+
+
 def rule_set(msg) -> str | None:
     """A ``freegait_msgs/RuleSet`` that can be mirrored and evaluated."""
     n = len(msg.ids)

@@ -10,6 +10,7 @@ CMD_VEL = "cmd_vel"
 LEG_STATES = "freegait/leg_states"
 STEP_COMMAND = "freegait/step_command"
 REWARD = "freegait/reward"
+EXPERIENCE = "freegait/experience"
 GAIT_STATE = "freegait/gait_state"
 RULES = "freegait/rules"
 RULES_SNAPSHOT = "freegait/rules/snapshot"
@@ -43,6 +44,13 @@ HISTORY_QOS = QoSProfile(
 little late still gets every slice (they subscribe with this profile, which needs a transient-local
 publisher); the sim subscribes to commands volatile (COMMAND_QOS), so it never executes a stale
 one."""
+EXPERIENCE_QOS = QoSProfile(
+    depth=1000, reliability=ReliabilityPolicy.RELIABLE, durability=DurabilityPolicy.TRANSIENT_LOCAL
+)
+"""Experience (one message per executed slice, for the learner): reliable, and the last 1000 kept
+by the robot and by the learner's subscription, so that a learner that falls up to 1000 slices
+behind a robot (100 s of a robot at 10 Hz) still gets every slice; beyond that the oldest are
+dropped, and the learner counts each slice it never got as lost."""
 RULES_QOS = QoSProfile(
     depth=100, reliability=ReliabilityPolicy.RELIABLE, durability=DurabilityPolicy.TRANSIENT_LOCAL
 )
@@ -59,14 +67,16 @@ state, diagnostics) give a reader nothing published before the publisher matched
 publisher may skip building them while nobody is matched; leg states keep only the latest, which
 replaces one not yet delivered to a slow reader (in lockstep the next state waits for a command,
 so a commander gets every one). Every other topic of the robot's and the gait's (rewards, step
-commands, rule increments) keeps a history of 100 for transient-local readers: a reader that
-matched late or fell behind by fewer than 100 slices still gets every message."""
+commands, rule increments) keeps a history of 100 for transient-local readers, the experience one
+of 1000: a reader that matched late or fell behind by fewer than that many slices still gets every
+message."""
 
 TYPES = {
     CMD_VEL: "geometry_msgs/msg/Twist",
     LEG_STATES: "freegait_msgs/msg/LegStates",
     STEP_COMMAND: "freegait_msgs/msg/StepCommand",
     REWARD: "freegait_msgs/msg/Reward",
+    EXPERIENCE: "freegait_msgs/msg/Experience",
     GAIT_STATE: "freegait_msgs/msg/GaitState",
     RULES: "freegait_msgs/msg/RuleSet",
     RULES_SNAPSHOT: "freegait_msgs/msg/RuleSet",
@@ -90,6 +100,10 @@ NOTES = {
     REWARD: "Advance of the slice [m], unblocked_advance, blocked, held, and executed: the up set "
     "the robot executed (all false when it held). A learner or recorder discovered late loses "
     "no slice.",
+    EXPERIENCE: "One per executed slice, after its reward: the leg states it opened with, its "
+    "reward (executed included) and the leg states after it. What the learner learns from, "
+    "with a history of 1000: it loses no slice unless it falls that far behind (then it counts "
+    "them as lost).",
     GAIT_STATE: "Relations, state string, CCN, allowed legs, virtual state when different; built "
     "only when someone subscribes.",
     RULES: "Increment after each learned slice: the changed rules as one array per field, removed "
@@ -107,14 +121,16 @@ NOTES = {
     "arrow, in base_link.",
     DIAGNOSTICS: "1 Hz, one status per node: the robot's interlock counters and its current slice "
     "in a status named '<node name>: interlock' (also on every refusal), the "
-    "gait's strategy, wait and dropped inputs, the learner's rules, slices learned, lag, slices "
-    "lost, last save and dropped inputs.",
+    "gait's strategy, wait and dropped inputs, the learner's rules, slices learned, each robot's "
+    "lag (its newest leg states' slice less the next slice to learn), slices lost, last save "
+    "and dropped inputs.",
 }
 """What each topic carries, for the node reference (docs/reference.md)."""
 
 _ROBOT = {
     LEG_STATES: LATCHED_QOS,
     REWARD: HISTORY_QOS,
+    EXPERIENCE: EXPERIENCE_QOS,
     ODOM: STREAM_QOS,
     TF: TF_QOS,
     MARKERS: STREAM_QOS,
@@ -138,7 +154,7 @@ ENDPOINTS = {
     },
     "learner": {
         "publishes": {RULES: RULES_QOS, RULES_SNAPSHOT: LATCHED_QOS, DIAGNOSTICS: STREAM_QOS},
-        "subscribes": {LEG_STATES: TAKE_ALL_QOS, REWARD: HISTORY_QOS},
+        "subscribes": {EXPERIENCE: EXPERIENCE_QOS, LEG_STATES: TAKE_ALL_QOS},
         "services": {
             "~/save": "std_srvs/srv/Trigger: save the rules to rules_file now.",
             "~/reset": "std_srvs/srv/Trigger: start again from the initial rules.",

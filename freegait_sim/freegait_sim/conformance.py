@@ -6,7 +6,8 @@ contract, from the outside, and print a pass/fail table.
 It finds the node publishing ``freegait/leg_states`` in the namespace, reads its ``mode``
 parameter, and checks every line of the robot's side of the contract (SPEC §4): the QoS of each
 topic it publishes and subscribes to; latched leg states (a late joiner gets the current one);
-in lockstep one reward per executed slice and the next state after it, a command for another
+in lockstep one reward per executed slice and the next state after it, and its experience of
+the three, a command for another
 slice ignored and counted, an unstable command refused and held (counted, nothing lifted), a NaN
 ``cmd_vel`` refused (counted, the heading kept), odometry and tf in the contract's frames with
 the reward's stamp (checked for consistency, not completeness: ``contract.MAY_MISS``); in
@@ -42,12 +43,13 @@ from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy
 from tf2_msgs.msg import TFMessage
 
 from freegait_msgs import contract
-from freegait_msgs.msg import LegStates, Reward, StepCommand
+from freegait_msgs.msg import Experience, LegStates, Reward, StepCommand
 from freegait_msgs.robot import TRIPODS, is_stable
 
 TOPICS_PUBLISHED = {
     contract.LEG_STATES: contract.LATCHED_QOS,
     contract.REWARD: contract.HISTORY_QOS,
+    contract.EXPERIENCE: contract.EXPERIENCE_QOS,
     contract.ODOM: contract.STREAM_QOS,
     contract.TF: contract.TF_QOS,
     contract.MARKERS: contract.STREAM_QOS,
@@ -79,6 +81,7 @@ class Checker(Node):
         super().__init__("freegait_conformance", **kwargs)
         self.states: dict[int, LegStates] = {}
         self.rewards: dict[int, Reward] = {}
+        self.experience: dict[int, Experience] = {}
         self.odom: list[Odometry] = []
         self.tf: list[TFMessage] = []
         self.counters: dict[str, int] = {}
@@ -86,6 +89,10 @@ class Checker(Node):
         self.vel = self.create_publisher(Twist, contract.CMD_VEL, contract.COMMAND_QOS)
         self.create_subscription(LegStates, contract.LEG_STATES, self.on_states, KEEP_ALL)
         self.create_subscription(Reward, contract.REWARD, self.on_reward, KEEP_ALL)
+        self.create_subscription(
+            Experience, contract.EXPERIENCE, lambda m: self.experience.setdefault(m.slice, m),
+            KEEP_ALL,
+        )  # fmt: skip
         self.create_subscription(Odometry, contract.ODOM, self.odom.append, KEEP_STREAM)
         self.create_subscription(TFMessage, contract.TF, self.tf.append, KEEP_STREAM)
         self.create_subscription(DiagnosticArray, contract.DIAGNOSTICS, self.on_diag, KEEP_STREAM)
@@ -218,6 +225,18 @@ class Suite:
             "lockstep: one reward per executed slice, then the next state",
             ok and not extra,
             f"slices {start}..{start + 9}" + (f", unasked rewards {extra}" if extra else ""),
+        )
+        got = self.spin_until(lambda: all(k in n.experience for k in slices))
+        same = got and all(
+            n.experience[k].state == n.states[k]
+            and n.experience[k].reward == n.rewards[k]
+            and n.experience[k].next_state == n.states[k + 1]
+            for k in slices
+        )
+        self.record(
+            "lockstep: each executed slice's experience is its leg states, reward and next states",
+            same,
+            f"slices {start}..{start + 9}" + ("" if got else ": not every experience came"),
         )
         self._frames(slices)
         current = max(n.states)

@@ -18,6 +18,8 @@ from freegait_msgs.contract import (
     CMD_VEL,
     COMMAND_QOS,
     DIAGNOSTICS,
+    EXPERIENCE,
+    EXPERIENCE_QOS,
     HISTORY_QOS,
     LATCHED_QOS,
     LEG_STATES,
@@ -31,7 +33,7 @@ from freegait_msgs.contract import (
     TF,
     TF_QOS,
 )
-from freegait_msgs.msg import LegStates, Reward, StepCommand
+from freegait_msgs.msg import Experience, LegStates, Reward, StepCommand
 from freegait_msgs.node_main import (
     QUIET,
     InputGuard,
@@ -96,6 +98,9 @@ class RobotNode(Node):
             LegStates, LEG_STATES, LATCHED_QOS, event_callbacks=QUIET
         )
         self.pub_reward = self.create_publisher(Reward, REWARD, HISTORY_QOS, event_callbacks=QUIET)
+        self.pub_experience = self.create_publisher(
+            Experience, EXPERIENCE, EXPERIENCE_QOS, event_callbacks=QUIET
+        )
         self.pub_odom = self.create_publisher(Odometry, ODOM, STREAM_QOS, event_callbacks=QUIET)
         self.pub_tf = self.create_publisher(TFMessage, TF, TF_QOS, event_callbacks=QUIET)
         self.pub_markers = self.create_publisher(
@@ -144,9 +149,10 @@ class RobotNode(Node):
 
     def run_slice(self, command: StepCommand | None) -> None:
         """Execute (or hold) the current slice; publish the next state, then the slice's outcome
-        (the leg states first: in lockstep the gait's answer to them is the next slice's start, so
-        the reward is published while the gait works on it)."""
-        executed = self.states_msg.slice
+        and its experience (the leg states first: in lockstep the gait's answer to them is the
+        next slice's start, so the rest is published while the gait works on it)."""
+        before = self.states_msg
+        executed = before.slice
         if command is None:
             state, _, _, _, info = self.robot.hold("no step command in time")
         else:
@@ -155,7 +161,12 @@ class RobotNode(Node):
                 self.report(f"slice {executed}: {info['rejected']}; robot holds")
         stamp = self.get_clock().now().to_msg()
         self.publish_slice(state, stamp, info["twist"])
-        self.pub_reward.publish(conversions.reward_to_msg(executed, info, stamp))
+        reward = conversions.reward_to_msg(executed, info, stamp)
+        self.pub_reward.publish(reward)
+        self.pub_experience.publish(
+            Experience(header=reward.header, slice=executed, state=before, reward=reward,
+                       next_state=self.states_msg)
+        )  # fmt: skip
 
     def publish_slice(self, state, stamp, twist: tuple[float, float, float]) -> None:
         """Publish the leg states that open the next slice (kept as ``states_msg``: the node's
