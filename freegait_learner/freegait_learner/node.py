@@ -110,7 +110,7 @@ class Stream:
     @property
     def lag(self) -> int:
         """Slices the robot is ahead of the learner: its newest leg states' slice less the next
-        slice to learn from (0 in lockstep, where the robot waits for the gait)."""
+        slice to learn from (0 for one robot in lockstep, whose gait waits for the rules)."""
         return max(self.latest - (self.next or 0), 0) if self.next is not None else 0
 
     def on_states(self, msg: LegStates) -> None:
