@@ -47,7 +47,40 @@ def robot_names(count: int) -> list[str]:
     return [f"robot{i}" for i in range(1, count + 1)]
 
 
-def nodes(graph_file: Path, extra_params: list[str], robots: int | None = None) -> list[GraphNode]:
+@dataclass(frozen=True)
+class NodeSpec:
+    """One node of a graph file as both launchers start it: ``nodes`` (launch_graph) as a
+    command line, ``launch/freegait.launch.py`` as a ``launch_ros`` ``Node``."""
+
+    package: str
+    executable: str
+    namespace: str
+    parameters: list
+    """Parameter files (paths), then parameters by name (dicts), in the order they apply."""
+    remappings: list[tuple[str, str]]
+    respawn: bool
+    respawn_delay: float
+    required: bool
+
+    def command(self) -> list[str]:
+        """The command line, as ``ros2 run`` would start the node."""
+        prefix = Path(get_package_prefix(self.package))
+        cmd = [str(prefix / "lib" / self.package / self.executable), "--ros-args"]
+        for p in self.parameters:
+            if isinstance(p, str):
+                cmd += ["--params-file", p]
+        for source, target in self.remappings:
+            cmd += ["-r", f"{source}:={target}"]
+        if self.namespace:
+            cmd += ["-r", f"__ns:={self.namespace}"]
+        for p in self.parameters:
+            if isinstance(p, dict):
+                for k, v in p.items():
+                    cmd += ["-p", f"{k}:={v}"]
+        return cmd
+
+
+def specs(graph_file: Path, extra_params: list[str], robots: int | None = None) -> list[NodeSpec]:
     """The nodes of the graph file, each with its parameter file and ``extra_params``. A fleet
     graph (nodes marked ``per_robot``) starts those once per robot, in namespaces robot1 ..
     robotN (N: ``robots``, or the file's ``robots``) with ``seed`` i and the entry's ``remap``s,
@@ -56,31 +89,38 @@ def nodes(graph_file: Path, extra_params: list[str], robots: int | None = None) 
     names = robot_names(graph.get("robots", 1) if robots is None else robots)
     out = []
     for entry in graph["nodes"]:
-        pkg, exe = entry["package"], entry["executable"]
-        params = [str(Path(get_package_share_directory(pkg)) / entry["parameters"]), *extra_params]
-        cmd = [str(Path(get_package_prefix(pkg)) / "lib" / pkg / exe), "--ros-args"]
-        for p in params:
-            cmd += ["--params-file", p]
-        for source, target in entry.get("remap", {}).items():
-            cmd += ["-r", f"{source}:={target}"]
+        pkg = entry["package"]
+        params: list = [str(Path(get_package_share_directory(pkg)) / entry["parameters"])]
+        params += extra_params
         if entry.get("fleet"):
-            cmd += ["-p", f"robots:={','.join(names)}"]
-        each = [cmd]
+            params.append({"robots": ",".join(names)})
+        each = [("", params)]
         if entry.get("per_robot"):
-            each = [
-                [*cmd, "-r", f"__ns:=/{name}", "-p", f"seed:={i}"]
-                for i, name in enumerate(names, start=1)
-            ]
+            each = [(f"/{name}", [*params, {"seed": i}]) for i, name in enumerate(names, start=1)]
         out += [
-            GraphNode(
-                cmd=c,
+            NodeSpec(
+                package=pkg,
+                executable=entry["executable"],
+                namespace=namespace,
+                parameters=node_params,
+                remappings=list(entry.get("remap", {}).items()),
                 respawn=bool(entry.get("respawn", False)),
                 respawn_delay=float(entry.get("respawn_delay", 0.0)),
                 required=bool(entry.get("required", False)),
             )
-            for c in each
+            for namespace, node_params in each
         ]
     return out
+
+
+def nodes(graph_file: Path, extra_params: list[str], robots: int | None = None) -> list[GraphNode]:
+    """The graph file's nodes (``specs``) as command lines, supervised as the file says."""
+    return [
+        GraphNode(
+            cmd=s.command(), respawn=s.respawn, respawn_delay=s.respawn_delay, required=s.required
+        )  # fmt: skip
+        for s in specs(graph_file, extra_params, robots)
+    ]
 
 
 def _child_setup() -> None:

@@ -4,53 +4,41 @@ Starts the nodes listed in config/<graph> (graph.yaml: sim + gait; graph_learnin
 learner), each with its parameter file and, when given, an extra parameter file layered on top
 (e.g. config/teleop.yaml), supervised as the graph file says (respawn, respawn_delay; required:
 its exit shuts the launch down), a fleet graph (graph_fleet.yaml) with one robot per namespace
-robot1 .. robotN. launch_graph starts the same graph where ros2 launch is not installed.
+robot1 .. robotN. The nodes come from freegait_gait.launcher.specs, which launch_graph starts
+as command lines where ros2 launch is not installed: one expansion of the graph file, tested
+there.
 """
 
-import os
+from pathlib import Path
 
-import yaml
 from ament_index_python.packages import get_package_share_directory
 from launch import LaunchDescription
 from launch.actions import DeclareLaunchArgument, OpaqueFunction, Shutdown
 from launch.substitutions import LaunchConfiguration
 from launch_ros.actions import Node
 
+from freegait_gait.launcher import specs
+
 
 def _nodes(context):
-    share = get_package_share_directory("freegait_gait")
-    graph_file = LaunchConfiguration("graph").perform(context)
-    with open(os.path.join(share, "config", graph_file)) as f:
-        graph = yaml.safe_load(f)
+    share = Path(get_package_share_directory("freegait_gait"))
+    graph_file = share / "config" / LaunchConfiguration("graph").perform(context)
     extra = LaunchConfiguration("extra_params").perform(context)
     count = LaunchConfiguration("robots").perform(context)
-    names = [f"robot{i}" for i in range(1, (int(count) if count else graph.get("robots", 1)) + 1)]
-    nodes = []
-    for entry in graph["nodes"]:
-        params = [os.path.join(get_package_share_directory(entry["package"]), entry["parameters"])]
-        params += [extra] if extra else []
-        if entry.get("fleet"):
-            params.append({"robots": ",".join(names)})
-        each = (
-            [(f"/{name}", [*params, {"seed": i}]) for i, name in enumerate(names, start=1)]
-            if entry.get("per_robot")
-            else [("", params)]
+    return [
+        Node(
+            package=spec.package,
+            executable=spec.executable,
+            namespace=spec.namespace,
+            parameters=spec.parameters,
+            remappings=spec.remappings,
+            output="screen",
+            respawn=spec.respawn,
+            respawn_delay=spec.respawn_delay,
+            on_exit=Shutdown() if spec.required else None,
         )
-        for namespace, node_params in each:
-            nodes.append(
-                Node(
-                    package=entry["package"],
-                    executable=entry["executable"],
-                    namespace=namespace,
-                    parameters=node_params,
-                    remappings=list(entry.get("remap", {}).items()),
-                    output="screen",
-                    respawn=bool(entry.get("respawn", False)),
-                    respawn_delay=float(entry.get("respawn_delay", 0.0)),
-                    on_exit=Shutdown() if entry.get("required", False) else None,
-                )
-            )
-    return nodes
+        for spec in specs(graph_file, [extra] if extra else [], int(count) if count else None)
+    ]
 
 
 def generate_launch_description():

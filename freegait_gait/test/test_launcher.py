@@ -10,7 +10,7 @@ import numpy as np
 import pytest
 from ament_index_python.packages import get_package_prefix, get_package_share_directory
 
-from freegait_gait.launcher import nodes
+from freegait_gait.launcher import nodes, specs
 
 
 def test_commands_of_the_installed_graph(tmp_path):
@@ -123,3 +123,30 @@ def test_a_fleet_graph_starts_each_robot_in_its_namespace():
     assert graph[6].cmd[-2:] == ["-p", "robots:=robot1,robot2,robot3"]
     assert [n.required for n in graph] == [True] * 3 + [False] * 4
     assert len(nodes(share / "config" / "graph_fleet.yaml", [])) == 5  # the file's 2 robots
+
+
+def test_the_launch_files_nodes_of_a_fleet_of_four():
+    # launch/freegait.launch.py makes a launch_ros Node of each spec (ros2 launch is not on this
+    # machine): four robots and their gaits, each in its namespace with its seed, one learner told
+    # their namespaces, supervised as graph_fleet.yaml says
+    share = Path(get_package_share_directory("freegait_gait"))
+    got = specs(share / "config" / "graph_fleet.yaml", ["extra.yaml"], robots=4)
+    assert [(s.executable, s.namespace) for s in got] == (
+        [("sim_node", f"/robot{i}") for i in range(1, 5)]
+        + [("gait_node", f"/robot{i}") for i in range(1, 5)]
+        + [("learner_node", "")]
+    )
+    sim_yaml = f"{get_package_share_directory('freegait_sim')}/config/sim.yaml"
+    assert got[2].parameters == [sim_yaml, "extra.yaml", {"seed": 3}]
+    assert got[8].parameters[1:] == ["extra.yaml", {"robots": "robot1,robot2,robot3,robot4"}]
+    assert got[8].parameters[0].endswith("freegait_learner/config/learner.yaml")
+    rules = [("freegait/rules", "/freegait/rules"),
+             ("freegait/rules/snapshot", "/freegait/rules/snapshot")]  # fmt: skip
+    assert all(s.remappings == rules for s in got[4:8]) and got[0].remappings == []
+    assert [(s.required, s.respawn, s.respawn_delay) for s in got] == (
+        [(True, False, 0.0)] * 4 + [(False, True, 1.0)] * 5
+    )
+    # launch_graph starts the same nodes as command lines
+    assert [n.cmd for n in nodes(share / "config" / "graph_fleet.yaml", ["extra.yaml"], 4)] == [
+        s.command() for s in got
+    ]
