@@ -148,7 +148,9 @@ def _vec(x, y):
 def test_realtime_mode_counts_missed_slices_and_holds(graph):
     graph.add(SimNode, parameter_overrides=overrides(mode="realtime", slice_period=0.1))
     driver = graph.add(Driver)
-    graph.spin_until(driver.ready)
+    # matched and a state in: not slice 0's (Driver.ready), which a realtime robot leaves after
+    # 0.1 s, sooner than discovery may take
+    graph.spin_until(lambda: driver.cmd.get_subscription_count() > 0 and driver.states)
     graph.spin_until(lambda: len(driver.rewards) >= 3)  # no commands sent: every slice missed
     assert all(r.held and r.advance == 0.0 for r in driver.rewards.values())
     graph.spin_until(lambda: driver.counters.get("missed_slices", 0) >= 3)
