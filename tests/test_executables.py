@@ -236,11 +236,14 @@ def test_graph_bench_fleet_counts_each_robots_slices(tmp_path, domain_id):
                   "--out", str(out), domain=domain_id)  # fmt: skip
     text, _ = bench.communicate(timeout=240)
     assert bench.returncode == 0, text
-    (summary,) = json.loads(out.with_name("fleet.json").read_text()).values()
+    ((summary,),) = json.loads(out.with_name("fleet.json").read_text()).values()
     per_robot = summary["slices_per_robot"]
     assert sum(per_robot) == 1500 and min(per_robot) > 0, per_robot  # both robots walked
     assert summary["slices_to_level"] == 100  # level 0 holds at the first full window
     assert sorted(map(int, summary["curve"])) == [375, 750, 1125, 1500]
+    # the gaits acted on rules that had not learned the newest slices: never fewer than none, and
+    # at the 95th percentile no fewer than at the median
+    assert 0 <= summary["rule_age_median"] <= summary["rule_age_p95"] < 1500, summary
     # realtime: each robot a slice every 10 ms, so at most 200 slices/s for the two (fewer on a
     # machine too loaded to keep the rate)
     assert 0 < summary["slices_per_s"] < 210, summary["slices_per_s"]

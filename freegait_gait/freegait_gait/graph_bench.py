@@ -5,6 +5,7 @@ measured in the same run (issue: the lockstep graph should run near the DDS limi
     graph_bench --soak 200000        # the learning graph for that many slices: memory, rate
     graph_bench --fleet 1 2 4        # one learner, N robots: learning against slices and time
     graph_bench --fleet 1 2 4 --period 0.02   # the same, robots in realtime mode (50 Hz)
+    graph_bench --fleet 1 2 4 8 --period 0.1 --runs 3   # at 10 Hz, three runs each: medians
 
 A lockstep slice is one round trip: the robot publishes its leg states, the gait answers with a
 step command. The baseline is exactly that round trip between two bare rclpy processes, with the
@@ -19,9 +20,11 @@ process's CPU time per slice over the same window: where a slice's time goes.
 scenario) and records every robot's rewards until the robots together have executed
 ``--learned`` slices: the advance against the total slices learned (the moving mean over the
 fleet's last ``--window`` slices, in the order the robots executed them), and the time, from the
-first slice, until that mean first reaches ``--level``. In lockstep (the default) every robot
-runs as fast as the machine lets it, so on a machine with fewer cores than processes robots share
-the CPU; ``--period`` runs them in realtime mode, as real robots run, each at its own fixed rate.
+first slice, until that mean first reaches ``--level``, with how old the rules were that the gaits
+acted on (``rule_age``); ``--runs`` repeats each robot count and the table gives the medians. In
+lockstep (the default) every robot runs as fast as the machine lets it, so on a machine with fewer
+cores than processes robots share the CPU; ``--period`` runs them in realtime mode, as real
+robots run, each at its own fixed rate.
 """
 
 from __future__ import annotations
@@ -53,11 +56,13 @@ from freegait_msgs.contract import (
     LEG_STATES,
     REWARD,
     ROBOT_STATUS,
+    RULES,
+    RULES_QOS,
     STEP_COMMAND,
     STREAM_QOS,
     TAKE_ALL_QOS,
 )
-from freegait_msgs.msg import LegStates, Reward, StepCommand
+from freegait_msgs.msg import LegStates, Reward, RuleSet, StepCommand
 from freegait_msgs.node_main import stop_on_signal
 
 CONFIG = Path(get_package_share_directory("freegait_gait")) / "config"
@@ -114,19 +119,26 @@ class RobotClock(Node):
 
 class FleetRewards(Node):
     """An outside subscriber to every robot's rewards: (time, robot, advance [m]) of each slice,
-    once. The time is the reward's stamp, when the robot executed the slice (by arrival, the
-    slices a late subscriber gets from the history would all count as arriving at once)."""
+    once, and to the learner's rule increments: (time, slices learned in all). The times are the
+    messages' stamps, when the robot executed the slice and when the learner published (by
+    arrival, the slices a late subscriber gets from the history would all count as arriving at
+    once)."""
 
     def __init__(self, names: list[str], **kwargs) -> None:
         super().__init__("bench_fleet", **kwargs)
         self.log: list[tuple[float, int, float]] = []
+        self.rules: list[tuple[float, int]] = []
         self.seen: set[tuple[int, int]] = set()
+        self.create_subscription(RuleSet, f"/{RULES}", self.on_rules, RULES_QOS)
         qos = QoSProfile(depth=1000, reliability=HISTORY_QOS.reliability,
                          durability=HISTORY_QOS.durability)  # fmt: skip
         for i, name in enumerate(names):
             self.create_subscription(
                 Reward, f"/{name}/{REWARD}", lambda m, i=i: self.on_reward(i, m), qos
             )
+
+    def on_rules(self, msg: RuleSet) -> None:
+        self.rules.append((msg.header.stamp.sec + msg.header.stamp.nanosec * 1e-9, msg.slice))
 
     def on_reward(self, robot: int, msg: Reward) -> None:
         if (robot, msg.slice) not in self.seen:
@@ -245,10 +257,9 @@ def graph_rate(graph: str, domain: int, seconds: float, warmup: float) -> dict:
         _stop(launcher)
 
 
-def fleet_run(
-    domain: int, robots: int, learned: int, params: list[Path]
-) -> list[tuple[float, int, float]]:
-    """The rewards of a fleet of ``robots`` until ``learned`` slices in all."""
+def fleet_run(domain: int, robots: int, learned: int, params: list[Path]) -> tuple[list, list]:
+    """The rewards of a fleet of ``robots`` until ``learned`` slices in all, and the learner's
+    rule increments over the same time (``FleetRewards``)."""
     session = Session(domain)
     recorder = session.add(lambda **kw: FleetRewards(robot_names(robots), **kw))
     launcher = launch("graph_fleet.yaml", [CONFIG / "experiment.yaml", *params], domain,
@@ -262,16 +273,32 @@ def fleet_run(
                 last, deadline = len(recorder.log), time.monotonic() + 120.0
             elif time.monotonic() > deadline:
                 raise RuntimeError(f"fleet of {robots} stalled at {last} slices")
-        return sorted(recorder.log)[:learned]  # in the order the robots executed them
+        # in the order the robots executed them
+        return sorted(recorder.log)[:learned], sorted(recorder.rules)
     finally:
         session.close()
         _stop(launcher)
 
 
-def fleet_summary(log, window: int, level: float, marks: list[int]) -> dict:
-    """A fleet run's curve at ``marks`` total slices, its rate, and where it first reaches
-    ``level`` [m/slice] (the moving mean over ``window`` slices): slices learned and seconds."""
-    times = np.array([t for t, _, _ in log]) - log[0][0]
+def rule_age(times: np.ndarray, rules: list[tuple[float, int]]) -> np.ndarray:
+    """For each slice the fleet executed (at ``times``, in order), how many of the fleet's slices
+    before it the newest rules published by then had not learned: the slices executed before it
+    minus the newest increment's slices learned (all of them, before the first increment). Its
+    gait acted on rules at least that old (and older by the increments' way to it)."""
+    stamps = np.array([t for t, _ in rules])
+    learned = np.array([0] + [n for _, n in rules])
+    newest = np.searchsorted(stamps, times, side="right")  # increments published by each slice
+    return np.arange(len(times)) - learned[newest]
+
+
+def fleet_summary(run, window: int, level: float, marks: list[int]) -> dict:
+    """A fleet run's curve at ``marks`` total slices, its rate, the rules' age (``rule_age``)
+    and where it first reaches ``level`` [m/slice] (the moving mean over ``window`` slices):
+    slices learned and seconds."""
+    log, rules = run
+    times = np.array([t for t, _, _ in log])
+    age = rule_age(times, rules)
+    times = times - times[0]
     advance = np.array([a for _, _, a in log])
     moving = np.convolve(advance, np.ones(window) / window, mode="valid")  # ends at slice window-1
     hits = np.flatnonzero(moving >= level)
@@ -283,22 +310,42 @@ def fleet_summary(log, window: int, level: float, marks: list[int]) -> dict:
         "curve": {m: float(moving[m - window]) for m in marks if window <= m <= len(log)},
         "slices_to_level": reached,
         "seconds_to_level": float(times[reached - 1]) if reached else None,
+        "rule_age_median": float(np.median(age)),
+        "rule_age_p95": float(np.percentile(age, 95)),
     }
 
 
-def fleet_table(summaries: dict[int, dict], level: float) -> list[str]:
-    marks = sorted({m for s in summaries.values() for m in s["curve"]})
-    base = summaries[min(summaries)]["seconds_to_level"]
+def _median(values: list) -> float | None:
+    """The median of a robot count's runs; None (never) when half or more never reached it."""
+    reached = [v for v in values if v is not None]
+    if 2 * len(reached) <= len(values):
+        return None
+    return float(np.median(reached + [np.inf] * (len(values) - len(reached))))
+
+
+def fleet_table(summaries: dict[int, list[dict]], level: float) -> list[str]:
+    """One row per robot count: the medians over its runs (the curve and the rate: the mean),
+    the speed-up of the median time against the smallest fleet's, each run's seconds."""
+    marks = sorted({m for runs in summaries.values() for s in runs for m in s["curve"]})
+    base = _median([s["seconds_to_level"] for s in summaries[min(summaries)]])
     head = ["robots", "slices/s, all robots"]
     head += [f"advance at {m} slices [mm/slice]" for m in marks]
-    head += [f"slices to {level * 1000:.0f} mm/slice", "seconds to it", "speed-up"]
+    head += ["rules' age [slices], median / 95 %", f"slices to {level * 1000:.0f} mm/slice",
+             "seconds to it", "speed-up", "seconds, each run"]  # fmt: skip
     lines = ["| " + " | ".join(head) + " |", "|" + " --- |" * len(head)]
-    for n, s in summaries.items():
-        row = [str(n), f"{s['slices_per_s']:.0f}"]
-        row += [f"{s['curve'][m] * 1000:.2f}" if m in s["curve"] else "" for m in marks]
-        secs = s["seconds_to_level"]
-        row += [str(s["slices_to_level"] or "never"), f"{secs:.0f}" if secs else "",
-                f"{base / secs:.2f}" if secs and base else ""]  # fmt: skip
+    for n, runs in summaries.items():
+        row = [str(n), f"{np.mean([s['slices_per_s'] for s in runs]):.0f}"]
+        for m in marks:
+            at = [s["curve"][m] for s in runs if m in s["curve"]]
+            row.append(f"{np.mean(at) * 1000:.2f}" if at else "")
+        row.append(f"{np.median([s['rule_age_median'] for s in runs]):.0f} / "
+                   f"{np.median([s['rule_age_p95'] for s in runs]):.0f}")  # fmt: skip
+        slices = _median([s["slices_to_level"] for s in runs])
+        secs = _median([s["seconds_to_level"] for s in runs])
+        each = ", ".join(f"{s['seconds_to_level']:.0f}" if s["seconds_to_level"] else "never"
+                         for s in runs)  # fmt: skip
+        row += [f"{slices:.0f}" if slices else "never", f"{secs:.0f}" if secs else "",
+                f"{base / secs:.2f}" if secs and base else "", each]  # fmt: skip
         lines.append("| " + " | ".join(row) + " |")
     return lines
 
@@ -387,6 +434,7 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--learned", type=int, default=20000, help="fleet: slices in all")
     parser.add_argument("--window", type=int, default=2000, help="fleet: moving-mean slices")
     parser.add_argument("--level", type=float, default=30.0, help="fleet: level [mm/slice]")
+    parser.add_argument("--runs", type=int, default=1, help="fleet: runs of each robot count")
     parser.add_argument("--period", type=float, metavar="SECONDS",
                         help="fleet: robots in realtime mode, a slice every SECONDS")  # fmt: skip
     parser.add_argument("--pong", action="store_true", help=argparse.SUPPRESS)
@@ -408,16 +456,19 @@ def main(argv: list[str] | None = None) -> int:
                 f"    slice_period: {args.period}\n"
             )
         summaries = {
-            n: fleet_summary(
-                fleet_run(args.domain, n, args.learned, params),
-                args.window,
-                args.level / 1000,
-                marks,
-            )  # fmt: skip
+            n: [
+                fleet_summary(
+                    fleet_run(args.domain, n, args.learned, params),
+                    args.window,
+                    args.level / 1000,
+                    marks,
+                )
+                for _ in range(args.runs)
+            ]  # fmt: skip
             for n in args.fleet
         }
         print(f"graph_fleet.yaml, robot i on seed i, {mode}, {args.learned} slices learned in "
-              f"all, moving mean over {args.window}\n")  # fmt: skip
+              f"all, moving mean over {args.window}, {args.runs} runs each (medians)\n")  # fmt: skip
         print("\n".join(fleet_table(summaries, args.level / 1000)))
         args.out.with_name("fleet.json").write_text(json.dumps(summaries, indent=2))
         return 0
