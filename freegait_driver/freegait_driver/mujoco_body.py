@@ -127,30 +127,38 @@ class Body:
         joints = ids(mujoco.mjtObj.mjOBJ_JOINT, parts)
         self.qpos = m.jnt_qposadr[joints]
         self.ranges = m.jnt_range[joints].reshape(6, 3, 2)
-        self.low, self.high = self.ranges[..., 0].copy(), self.ranges[..., 1].copy()
+        self._hips, self._yaw = self.hips.tolist(), self.mount_yaw.tolist()
+        self._limits = self.ranges.tolist()  # per leg, per joint: (low, high)
+        self._foot_leg = {int(g): leg for leg, g in enumerate(self.feet_geoms)}
 
     def inverse_kinematics(self, feet: np.ndarray) -> np.ndarray:
         """shape (6, 3): the joint angles that put each foot at ``feet`` (body frame), the knee
         above the line from the femur joint to the foot. ValueError for a foot out of reach or
-        beyond a joint's range."""
-        rel = np.asarray(feet, dtype=np.float64) - self.hips
-        coxa = np.arctan2(rel[:, 1], rel[:, 0]) - self.mount_yaw
-        coxa = (coxa + np.pi) % (2.0 * np.pi) - np.pi
-        reach = np.hypot(rel[:, 0], rel[:, 1]) - self.coxa  # along the leg, from the femur joint
-        down = -rel[:, 2]
+        beyond a joint's range. (Leg by leg in plain Python: it runs at every control step, and
+        numpy's overhead on arrays of six is most of its time.)"""
         a, b = self.femur, self.tibia
-        cos_knee = (reach**2 + down**2 - a * a - b * b) / (2.0 * a * b)
-        if np.any(np.abs(cos_knee) > 1.0):
-            far = np.flatnonzero(np.abs(cos_knee) > 1.0)
-            raise ValueError(f"feet out of reach: legs {[int(leg) + 1 for leg in far]}")
-        knee = np.arccos(cos_knee)
-        femur = np.arctan2(down, reach) - np.arctan2(b * np.sin(knee), a + b * np.cos(knee))
-        angles = np.stack([coxa, femur, knee], axis=1)
-        outside = (angles < self.low) | (angles > self.high)
-        if outside.any():
-            legs = sorted({int(leg) + 1 for leg in np.flatnonzero(outside.any(axis=1))})
-            raise ValueError(f"joint range exceeded: legs {legs}")
-        return angles
+        angles, far, outside = [], [], []
+        for leg, ((x, y, z), (hx, hy, hz), yaw, limits) in enumerate(
+            zip(np.asarray(feet, dtype=np.float64).tolist(), self._hips, self._yaw, self._limits)
+        ):
+            dx, dy, down = x - hx, y - hy, hz - z
+            coxa = (math.atan2(dy, dx) - yaw + math.pi) % (2.0 * math.pi) - math.pi
+            reach = math.hypot(dx, dy) - self.coxa  # along the leg, from the femur joint
+            cos_knee = (reach * reach + down * down - a * a - b * b) / (2.0 * a * b)
+            if abs(cos_knee) > 1.0:
+                far.append(leg + 1)
+                continue
+            knee = math.acos(cos_knee)
+            femur = math.atan2(down, reach) - math.atan2(b * math.sin(knee), a + b * math.cos(knee))
+            (c0, c1), (f0, f1), (k0, k1) = limits
+            if not (c0 <= coxa <= c1 and f0 <= femur <= f1 and k0 <= knee <= k1):
+                outside.append(leg + 1)
+            angles.append((coxa, femur, knee))
+        if far:
+            raise ValueError(f"feet out of reach: legs {far}")
+        if outside:
+            raise ValueError(f"joint range exceeded: legs {outside}")
+        return np.array(angles)
 
     def stand(self, feet: np.ndarray, height: float = STAND_HEIGHT) -> None:
         """Put the body level at ``height`` above the floor, the joints at the angles that place
@@ -173,11 +181,11 @@ class Body:
         """shape (6,): the normal force of the floor on each foot [N]."""
         forces = np.zeros(6)
         wrench = np.zeros(6)
-        pairs = self.data.contact.geom  # shape (ncon, 2): the two geoms of each contact
-        foot = pairs[:, :, None] == self.feet_geoms  # (ncon, 2, 6)
-        for k, leg in zip(*np.nonzero(foot.any(axis=1)), strict=True):
-            mujoco.mj_contactForce(self.model, self.data, int(k), wrench)
-            forces[leg] += wrench[0]
+        for k, (g1, g2) in enumerate(self.data.contact.geom.tolist()):
+            leg = self._foot_leg.get(g1, self._foot_leg.get(g2))
+            if leg is not None:
+                mujoco.mj_contactForce(self.model, self.data, k, wrench)
+                forces[leg] += wrench[0]
         return forces
 
     def stability_margin(self, contact: np.ndarray) -> float:
@@ -197,11 +205,11 @@ class Body:
 
     def body_on_floor(self) -> bool:
         """The body itself touches the floor (a fall)."""
-        return bool(np.any(self.data.contact.geom == self.body_geom))
+        return self.body_geom in self.data.contact.geom.ravel().tolist()
 
     def tilt(self) -> float:
         """The angle between the body's z axis and the vertical [rad]."""
-        return float(np.arccos(np.clip(self.data.xmat[self.base][8], -1.0, 1.0)))
+        return math.acos(max(-1.0, min(1.0, float(self.data.xmat[self.base, 8]))))
 
     def height(self) -> float:
         """Height of the body centre above the floor [m]."""
