@@ -36,7 +36,7 @@ from freegait_msgs.contract import (
     STREAM_QOS,
     TERRAIN,
 )
-from freegait_msgs.msg import GaitState, LegStates, Reward, RuleSet, StepCommand
+from freegait_msgs.msg import Experience, GaitState, LegStates, Reward, RuleSet, StepCommand
 from freegait_sim.node import DIAGNOSTIC_NAME as SIM_DIAGNOSTICS
 
 TOP = Path(__file__).resolve().parent.parent
@@ -115,6 +115,15 @@ def empty_rule_updates(msg: RuleSet) -> list[int]:
     """The updates of the empty rule (id 0) in a rule message that carries it: one per slice
     learned."""
     return [u for i, u in zip(msg.ids, msg.updates, strict=True) if i == 0]
+
+
+def experience(k: int, held: bool = False, margins=(0.01,) * 6) -> Experience:
+    """A robot's slice k from states with these rear margins: held (nothing executed), or
+    stepping legs 1, 4 and 5 for 20 mm."""
+    executed = [False] * 6 if held else [True, False, False, True, True, False]
+    reward = Reward(slice=k, advance=0.0 if held else 0.02, held=held, executed=executed)
+    return Experience(slice=k, state=LegStates(slice=k, rear_margin=list(margins)), reward=reward,
+                      next_state=LegStates(slice=k + 1, rear_margin=list(margins)))  # fmt: skip
 
 
 def start_graph(graph_file: Path, *params: Path, domain: int, extra=()) -> subprocess.Popen:

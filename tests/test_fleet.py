@@ -7,7 +7,7 @@ from __future__ import annotations
 import signal
 
 import yaml
-from conftest import CONFIG, WATCH_QOS, start_graph
+from conftest import CONFIG, WATCH_QOS, experience, start_graph
 from diagnostic_msgs.msg import DiagnosticArray
 from rclpy.node import Node
 from rclpy.parameter import Parameter
@@ -26,14 +26,6 @@ from freegait_msgs.contract import (
     STREAM_QOS,
 )
 from freegait_msgs.msg import Experience, LegStates, Reward, RuleSet
-
-
-def experience(k: int, margins: list[float], held: bool) -> Experience:
-    """A robot's slice k: from states with these rear margins, held or stepping 1, 4, 5."""
-    executed = [False] * 6 if held else [True, False, False, True, True, False]
-    reward = Reward(slice=k, advance=0.0 if held else 0.02, held=held, executed=executed)
-    return Experience(slice=k, state=LegStates(slice=k, rear_margin=margins), reward=reward,
-                      next_state=LegStates(slice=k + 1, rear_margin=margins))  # fmt: skip
 
 
 def test_the_learner_keeps_each_robots_slices_apart(graph):
@@ -67,7 +59,7 @@ def test_the_learner_keeps_each_robots_slices_apart(graph):
     graph.spin_until(lambda: all(s.next == 0 for s in learner.streams))
     for k in range(5):
         for name, pub in pubs.items():
-            pub.publish(experience(k, margins[name], held=name == "robot1"))
+            pub.publish(experience(k, held=name == "robot1", margins=margins[name]))
     graph.spin_until(lambda: all(s.next == 5 for s in learner.streams))
     assert learner.learned == 5  # robot2's five slices, robot1's none
     assert [(s.held, s.lost) for s in learner.streams] == [(5, 0), (0, 0)]
@@ -88,11 +80,11 @@ def test_a_learner_that_falls_behind_beyond_the_history_counts_what_it_lost(grap
     margins = [0.01, 0.02, 0.03, 0.04, 0.05, 0.06]
     states.publish(LegStates(slice=0, rear_margin=margins))
     graph.spin_until(lambda: learner.next == 0)
-    pub.publish(experience(0, margins, held=False))
+    pub.publish(experience(0, margins=margins))
     graph.spin_until(lambda: learner.next == 1)
     graph.executor.remove_node(learner)
     for k in range(1, 1201):
-        pub.publish(experience(k, margins, held=False))
+        pub.publish(experience(k, margins=margins))
     graph.executor.add_node(learner)
     graph.spin_until(lambda: learner.next == 1201, timeout=60)
     stream = learner.streams[0]

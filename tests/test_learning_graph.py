@@ -8,7 +8,7 @@ import time
 
 import numpy as np
 import pytest
-from conftest import Driver
+from conftest import Driver, experience
 from diagnostic_msgs.msg import DiagnosticStatus
 from rclpy.node import Node
 from rclpy.parameter import Parameter
@@ -185,16 +185,6 @@ def test_the_learning_graph_goes_on_with_its_rules_when_the_sim_restarts(graph):
     assert rewards[before : before + 30] == list(range(30))
     # the rules went on learning from where the first run left them
     assert int(learner.learner.rules.updates[0]) == updates + learner.next
-
-
-def experience(k: int, held: bool = False) -> Experience:
-    """A robot's slice k, held or stepping legs 1, 4 and 5."""
-    executed = [False] * 6 if held else [True, False, False, True, True, False]
-    return Experience(
-        slice=k, state=LegStates(slice=k, rear_margin=[0.01] * 6),
-        reward=Reward(slice=k, held=held, executed=executed),
-        next_state=LegStates(slice=k + 1, rear_margin=[0.01] * 6),
-    )  # fmt: skip
 
 
 def a_robot(graph, learner):

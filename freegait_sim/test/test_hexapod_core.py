@@ -117,17 +117,25 @@ def test_heading_change_redefines_every_rear_border():
     assert state.rear_margin == pytest.approx([0.02] * 6)
 
 
-def test_landing_on_the_nearest_valid_foothold():
-    # Leg 1: nominal (0.1, 0.084) with body_width 0.168. Slice 0 lifts it: S = 0.027, n = 5, body
-    # advances 0.0054, so the foot (held at L in the body frame) is over world (0.1324, 0.084),
-    # cell (row 8, col 13) of a 1 cm grid at the origin: a hole. Ground cell centres nearest:
-    # (0.125, 0.085) at 0.00747 m; (0.135, 0.075) at 0.00937 m. It lands at (0.125, 0.085):
-    # body frame (0.125 - 0.0054, 0.085) = (0.1196, 0.085).
+@pytest.fixture
+def one_hole() -> Hexapod:
+    """Disc workspaces, body_width 0.168, at seed 0's start on a 1 cm grid at the origin whose
+    only hole is cell (row 8, col 13)."""
     holes = np.zeros((20, 20), dtype=bool)
     holes[8, 13] = True
     hexapod = Hexapod(HexapodParams(workspace_shape="disc", body_width=0.168))
     hexapod.terrain = Terrain(holes=holes, resolution=0.01, origin=(0.0, 0.0))
     hexapod.reset(seed=0)
+    return hexapod
+
+
+def test_landing_on_the_nearest_valid_foothold(one_hole):
+    # Leg 1: nominal (0.1, 0.084) with body_width 0.168. Slice 0 lifts it: S = 0.027, n = 5, body
+    # advances 0.0054, so the foot (held at L in the body frame) is over world (0.1324, 0.084),
+    # cell (row 8, col 13) of a 1 cm grid at the origin: a hole. Ground cell centres nearest:
+    # (0.125, 0.085) at 0.00747 m; (0.135, 0.075) at 0.00937 m. It lands at (0.125, 0.085):
+    # body frame (0.125 - 0.0054, 0.085) = (0.1196, 0.085).
+    hexapod = one_hole
     hexapod.step(up(1))
     assert hexapod.position == pytest.approx([0.0054, 0.0])
     state, reward, _, _, info = hexapod.step(up())
@@ -136,15 +144,13 @@ def test_landing_on_the_nearest_valid_foothold():
     assert reward == 0.0
 
 
-def test_relocated_it_plans_from_the_measured_pose_and_relands_a_foot_that_found_no_ground():
+def test_relocated_it_plans_from_the_measured_pose_and_relands_a_foot_that_found_no_ground(
+    one_hole,
+):
     # The body measured 0.0054 m further on and turned by 2 pi + 0.1 (the yaw keeps its turn);
     # leg 1's foot, down in the plan, found no ground: it is lifted where it is and lands on the
     # nearest foothold of the hole map seen from the measured pose.
-    holes = np.zeros((20, 20), dtype=bool)
-    holes[8, 13] = True
-    hexapod = Hexapod(HexapodParams(workspace_shape="disc", body_width=0.168))
-    hexapod.terrain = Terrain(holes=holes, resolution=0.01, origin=(0.0, 0.0))
-    hexapod.reset(seed=0)
+    hexapod = one_hole
     feet = hexapod.observe().feet.copy()
     hexapod.relocate([0.0054, 0.0], 2.0 * math.pi + 0.1, up(1))
     assert hexapod.position == pytest.approx([0.0054, 0.0]) and hexapod.yaw == pytest.approx(0.1)
