@@ -138,8 +138,9 @@ class Body:
         numpy's overhead on arrays of six is most of its time.)"""
         a, b = self.femur, self.tibia
         angles, far, outside = [], [], []
+        feet = np.asarray(feet, dtype=np.float64).tolist()
         for leg, ((x, y, z), (hx, hy, hz), yaw, limits) in enumerate(
-            zip(np.asarray(feet, dtype=np.float64).tolist(), self._hips, self._yaw, self._limits)
+            zip(feet, self._hips, self._yaw, self._limits, strict=True)
         ):
             dx, dy, down = x - hx, y - hy, hz - z
             coxa = (math.atan2(dy, dx) - yaw + math.pi) % (2.0 * math.pi) - math.pi

@@ -467,8 +467,10 @@ def main(argv: list[str] | None = None) -> int:
             ]  # fmt: skip
             for n in args.fleet
         }
-        print(f"graph_fleet.yaml, robot i on seed i, {mode}, {args.learned} slices learned in "
-              f"all, moving mean over {args.window}, {args.runs} runs each (medians)\n")  # fmt: skip
+        print(
+            f"graph_fleet.yaml, robot i on seed i, {mode}, {args.learned} slices learned in "
+            f"all, moving mean over {args.window}, {args.runs} runs each (medians)\n"
+        )
         print("\n".join(fleet_table(summaries, args.level / 1000)))
         args.out.with_name("fleet.json").write_text(json.dumps(summaries, indent=2))
         return 0

@@ -65,8 +65,9 @@ def test_rule_age_counts_the_slices_the_newest_rules_had_not_learned():
 
 def test_fleet_table_gives_each_robot_counts_medians():
     def run(seconds, slices):
+        ages = {"rule_age_median": 2.0, "rule_age_p95": 5.0}
         return {"slices_per_s": 10.0, "curve": {}, "slices_to_level": slices,
-                "seconds_to_level": seconds, "rule_age_median": 2.0, "rule_age_p95": 5.0}  # fmt: skip
+                "seconds_to_level": seconds, **ages}  # fmt: skip
 
     summaries = {1: [run(30.0, 300), run(40.0, 400), run(None, None)],
                  2: [run(10.0, 200), run(20.0, 400), run(12.0, 240)]}  # fmt: skip
