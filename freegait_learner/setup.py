@@ -24,6 +24,7 @@ setup(
             "compare_gaits = freegait_learner.compare:main",
             "step_diagram = freegait_learner.diagram:main",
             "learning_curve = freegait_learner.learning_curve:main",
+            "fleet_learning = freegait_learner.fleet_learning:main",
             "learner_node = freegait_learner.start:learner_node",
             "top_rules = freegait_learner.top_rules:main",
             "benchmark = freegait_learner.benchmark:main",

@@ -235,46 +235,54 @@ def learn(
     watch=None,
     behaviour=None,
     robot: str = "kinematic",
+    robots: int = 1,
     **agent_params,
 ) -> LearningRun:
     """Learn online from scratch for ``slices`` slices.
 
     Acting and learning draw from two generators seeded from ``seed`` ([seed, 1] and [seed, 2],
     as the gait node's ``learned`` strategy and the learner node do), so a lockstep run over the
-    graph repeats this one exactly. ``episode`` > 0 puts the robot back to its start
-    (``reset(seed)``, ``feet_offsets``) every ``episode`` slices; the learner keeps its rules.
+    graph repeats this one exactly. With ``robots`` n > 1 it is a fleet in lockstep, one learner
+    for all: slice k is robot k mod n's (robot j on seed + j, acting from [seed + j, 1]), learned
+    in a stream of its own, and the result's arrays are in that order. ``episode`` > 0 puts
+    each robot back to its start (``reset``, ``feet_offsets``) every ``episode`` of its slices;
+    the learner keeps its rules.
     ``watch`` (the diagnosis) is told each slice: ``watch.acted(k, learner, state, situation,
     action, reward, info)`` once the slice ran, before the learner learns from it, and
     ``watch.learned(k, learner)`` after. ``behaviour(k, learner, situation, rng)``, if given,
     chooses each executed action instead of the learner's ``act`` (the learner observes it and
     learns from it as its own: a teacher, or greedy acting). ``robot``: which robot it learns on
     (``ROBOTS``). ``agent_params`` override the agent's defaults."""
-    hexapod = make_robot(robot, params)
+    hexapods = [make_robot(robot, params) for _ in range(robots)]
     options = None if feet_offsets is None else {"feet_offsets": feet_offsets}
     learner_cls, params_cls = LEARNERS[agent]
     learner = learner_cls(params_cls(**agent_params))
     situation_of = FEATURES[learner.params.features]
-    act_rng, learn_rng = np.random.default_rng([seed, 1]), np.random.default_rng([seed, 2])
+    act_rngs = [np.random.default_rng([seed + j, 1]) for j in range(robots)]
+    learn_rng = np.random.default_rng([seed, 2])
+    states, situations = [None] * robots, [0] * robots
     rewards, actions = np.empty(slices), np.empty(slices, dtype=np.int64)
     blocked = np.empty(slices, dtype=bool)
     for k in range(slices):
-        if k == 0 or (episode and k % episode == 0):
-            learner.cut()  # an episode's rewards do not follow from the last one's actions
-            state, _ = hexapod.reset(seed=seed, options=options)
-            situation = situation_of(state.lifted, state.rear_margin)
+        j, n = k % robots, k // robots  # robot j's slice n
+        if n == 0 or (episode and n % episode == 0):
+            learner.cut(j)  # an episode's rewards do not follow from the last one's actions
+            states[j], _ = hexapods[j].reset(seed=seed + j, options=options)
+            situations[j] = situation_of(states[j].lifted, states[j].rear_margin)
+        situation = situations[j]
         if behaviour is None:
-            action = learner.act(situation, act_rng)
+            action = learner.act(situation, act_rngs[j])
         else:
-            action = behaviour(k, learner, situation, act_rng)
+            action = behaviour(k, learner, situation, act_rngs[j])
             learner.observe(situation, action)
         actions[k] = ACTIONS[action]
-        before = state
-        state, rewards[k], _, _, info = hexapod.step(up_list(ACTIONS[action]))
+        before = states[j]
+        states[j], rewards[k], _, _, info = hexapods[j].step(up_list(ACTIONS[action]))
         blocked[k] = info["blocked"]
         if watch is not None:
             watch.acted(k, learner, before, situation, action, rewards[k], info)
-        situation = situation_of(state.lifted, state.rear_margin)
-        learner.learn(rewards[k], situation, learn_rng)
+        situations[j] = situation_of(states[j].lifted, states[j].rear_margin)
+        learner.learn(rewards[k], situations[j], learn_rng, stream=j)
         if watch is not None:
             watch.learned(k, learner)
     return LearningRun(rewards=rewards, actions=actions, blocked=blocked, learner=learner)

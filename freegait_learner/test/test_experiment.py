@@ -332,3 +332,39 @@ def test_the_body_is_drawn_from_its_poses(tmp_path):
     assert picture_main(["--slices", "1", "--out", str(png), "--gif", str(gif)]) == 0
     assert Image.open(png).size[0] > 500
     assert Image.open(gif).n_frames == -(-len(frames) // 5)  # every fifth control step
+
+
+def test_a_fleet_takes_its_robots_slices_in_turn_each_robot_its_own_walk():
+    # With the tripod of the features acting, each robot walks as it would alone: slice 2i of a
+    # fleet of two is slice i of robot 0 (seed 4), slice 2i + 1 slice i of robot 1 (seed 5).
+    from freegait_learner.diagnose import feature_tripod
+
+    def tripod(k, learner, situation, rng):
+        return feature_tripod(situation)
+
+    headings = SCENARIOS["headings"]
+    fleet = learn("partial_rules", headings, 4, 200, behaviour=tripod, robots=2, n_step=3)
+    alone = [learn("partial_rules", headings, s, 100, behaviour=tripod).rewards for s in (4, 5)]
+    assert np.array_equal(fleet.rewards[0::2], alone[0])
+    assert np.array_equal(fleet.rewards[1::2], alone[1])
+    assert alone[0].mean() > 0.03 and not np.array_equal(alone[0], alone[1])
+    # each robot's slices are a stream of their own: with 3-step targets every slice but each
+    # robot's last two is learned once (the empty rule is updated by every slice learned)
+    assert fleet.learner.rules.updates[0] == 200 - 2 * 2
+
+
+def test_gaits_acting_on_held_rules_act_on_the_rules_of_the_last_multiple():
+    from freegait_learner.fleet_learning import HeldRules, table
+
+    held = HeldRules(every=5)
+    seen = []
+
+    def watching(k, learner, situation, rng):
+        action = held(k, learner, situation, rng)
+        seen.append(int(held.rules.updates[0]))  # slices its rules had learned
+        return action
+
+    learn("partial_rules", SCENARIOS["headings"], 0, 12, behaviour=watching)
+    assert seen == [0] * 5 + [5] * 5 + [10] * 2
+    lines = table({(4, 8): [(1200, 0.031), (None, 0.029), (900, 0.030)]}, 0.025)
+    assert lines[2] == "| 4 | 8 | 1200 | 1200, never, 900 | 30.00 |"
