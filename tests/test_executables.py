@@ -244,6 +244,7 @@ def test_graph_bench_fleet_counts_each_robots_slices(tmp_path, domain_id):
     # the gaits acted on rules that had not learned the newest slices: never fewer than none, and
     # at the 95th percentile no fewer than at the median
     assert 0 <= summary["rule_age_median"] <= summary["rule_age_p95"] < 1500, summary
+    assert summary["slices_lost"] == 0  # the learner got every slice of both robots
     # realtime: each robot a slice every 10 ms, so at most 200 slices/s for the two (fewer on a
     # machine too loaded to keep the rate)
     assert 0 < summary["slices_per_s"] < 210, summary["slices_per_s"]

@@ -118,8 +118,10 @@ class RobotClock(Node):
 
 
 class FleetRewards(Node):
-    """An outside subscriber to every robot's rewards: (time, robot, advance [m]) of each slice,
-    once, and to the learner's rule increments: (time, slices learned in all). The times are the
+    """An outside subscriber to every robot's rewards: (time, robot, advance [m], held, slice) of
+    each slice,
+    once, to the learner's rule increments: (time, slices learned in all), and to its count of
+    slices lost (diagnostics: the count a second before the run ends). The times are the
     messages' stamps, when the robot executed the slice and when the learner published (by
     arrival, the slices a late subscriber gets from the history would all count as arriving at
     once)."""
@@ -128,14 +130,22 @@ class FleetRewards(Node):
         super().__init__("bench_fleet", **kwargs)
         self.log: list[tuple[float, int, float]] = []
         self.rules: list[tuple[float, int]] = []
+        self.lost: dict[str, int] = {}  # the learner's count of each robot's slices lost
         self.seen: set[tuple[int, int]] = set()
         self.create_subscription(RuleSet, f"/{RULES}", self.on_rules, RULES_QOS)
+        self.create_subscription(DiagnosticArray, DIAGNOSTICS, self.on_diagnostics, STREAM_QOS)
         qos = QoSProfile(depth=1000, reliability=HISTORY_QOS.reliability,
                          durability=HISTORY_QOS.durability)  # fmt: skip
         for i, name in enumerate(names):
             self.create_subscription(
                 Reward, f"/{name}/{REWARD}", lambda m, i=i: self.on_reward(i, m), qos
             )
+
+    def on_diagnostics(self, msg: DiagnosticArray) -> None:
+        for status in msg.status:
+            for kv in status.values:
+                if kv.key.endswith(": slices lost"):  # the learner's, per robot (1 Hz)
+                    self.lost[kv.key] = int(kv.value)
 
     def on_rules(self, msg: RuleSet) -> None:
         self.rules.append((msg.header.stamp.sec + msg.header.stamp.nanosec * 1e-9, msg.slice))
@@ -144,7 +154,7 @@ class FleetRewards(Node):
         if (robot, msg.slice) not in self.seen:
             self.seen.add((robot, msg.slice))
             stamp = msg.header.stamp.sec + msg.header.stamp.nanosec * 1e-9
-            self.log.append((stamp, robot, msg.advance))
+            self.log.append((stamp, robot, msg.advance, msg.held, msg.slice))
 
 
 def _run(cmd: list[str], domain: int) -> subprocess.Popen:
@@ -257,9 +267,9 @@ def graph_rate(graph: str, domain: int, seconds: float, warmup: float) -> dict:
         _stop(launcher)
 
 
-def fleet_run(domain: int, robots: int, learned: int, params: list[Path]) -> tuple[list, list]:
-    """The rewards of a fleet of ``robots`` until ``learned`` slices in all, and the learner's
-    rule increments over the same time (``FleetRewards``)."""
+def fleet_run(domain: int, robots: int, learned: int, params: list[Path]) -> tuple:
+    """The rewards of a fleet of ``robots`` until ``learned`` slices in all, the learner's rule
+    increments over the same time and its slices lost (``FleetRewards``)."""
     session = Session(domain)
     recorder = session.add(lambda **kw: FleetRewards(robot_names(robots), **kw))
     launcher = launch("graph_fleet.yaml", [CONFIG / "experiment.yaml", *params], domain,
@@ -274,36 +284,41 @@ def fleet_run(domain: int, robots: int, learned: int, params: list[Path]) -> tup
             elif time.monotonic() > deadline:
                 raise RuntimeError(f"fleet of {robots} stalled at {last} slices")
         # in the order the robots executed them
-        return sorted(recorder.log)[:learned], sorted(recorder.rules)
+        return sorted(recorder.log)[:learned], sorted(recorder.rules), sum(recorder.lost.values())
     finally:
         session.close()
         _stop(launcher)
 
 
-def rule_age(times: np.ndarray, rules: list[tuple[float, int]]) -> np.ndarray:
-    """For each slice the fleet executed (at ``times``, in order), how many of the fleet's slices
-    before it the newest rules published by then had not learned: the slices executed before it
-    minus the newest increment's slices learned (all of them, before the first increment). Its
-    gait acted on rules at least that old (and older by the increments' way to it)."""
+def rule_age(log, rules: list[tuple[float, int]]) -> np.ndarray:
+    """For each slice of the fleet's ``log`` (in the order executed), how many of the fleet's
+    slices before it the newest rules published by then had not learned: the robots' slices
+    executed before it (each robot's slice number counts them, whether or not this log saw them
+    all) minus the newest increment's count of slices taken (none before the first). Its gait
+    acted on rules at least that old (and older by the increments' way to it)."""
     stamps = np.array([t for t, _ in rules])
-    learned = np.array([0] + [n for _, n in rules])
-    newest = np.searchsorted(stamps, times, side="right")  # increments published by each slice
-    return np.arange(len(times)) - learned[newest]
+    taken = np.array([0] + [n for _, n in rules])
+    ran: dict[int, int] = {}  # each robot's slices executed so far
+    before = []
+    for _, robot, _, _, slice_ in log:
+        before.append(sum(ran.values()))
+        ran[robot] = max(ran.get(robot, 0), slice_ + 1)
+    newest = np.searchsorted(stamps, [t for t, *_ in log], side="right")
+    return np.array(before) - taken[newest]
 
 
 def fleet_summary(run, window: int, level: float, marks: list[int]) -> dict:
     """A fleet run's curve at ``marks`` total slices, its rate, the rules' age (``rule_age``)
     and where it first reaches ``level`` [m/slice] (the moving mean over ``window`` slices):
     slices learned and seconds."""
-    log, rules = run
-    times = np.array([t for t, _, _ in log])
-    age = rule_age(times, rules)
-    times = times - times[0]
-    advance = np.array([a for _, _, a in log])
+    log, rules, lost = run
+    age = rule_age(log, rules)
+    times = np.array([t for t, *_ in log]) - log[0][0]
+    advance = np.array([a for _, _, a, *_ in log])
     moving = np.convolve(advance, np.ones(window) / window, mode="valid")  # ends at slice window-1
     hits = np.flatnonzero(moving >= level)
     reached = int(hits[0]) + window if hits.size else None
-    robots = np.array([r for _, r, _ in log])
+    robots = np.array([r for _, r, *_ in log])
     return {
         "slices_per_robot": np.bincount(robots).tolist(),
         "slices_per_s": len(log) / times[-1],
@@ -312,6 +327,8 @@ def fleet_summary(run, window: int, level: float, marks: list[int]) -> dict:
         "seconds_to_level": float(times[reached - 1]) if reached else None,
         "rule_age_median": float(np.median(age)),
         "rule_age_p95": float(np.percentile(age, 95)),
+        "slices_lost": lost,
+        "slices_held": sum(held for *_, held, _ in log),
     }
 
 
@@ -330,7 +347,8 @@ def fleet_table(summaries: dict[int, list[dict]], level: float) -> list[str]:
     base = _median([s["seconds_to_level"] for s in summaries[min(summaries)]])
     head = ["robots", "slices/s, all robots"]
     head += [f"advance at {m} slices [mm/slice]" for m in marks]
-    head += ["rules' age [slices], median / 95 %", f"slices to {level * 1000:.0f} mm/slice",
+    head += ["rules' age [slices], median / 95 %", "slices held / lost, each run",
+             f"slices to {level * 1000:.0f} mm/slice",
              "seconds to it", "speed-up", "seconds, each run"]  # fmt: skip
     lines = ["| " + " | ".join(head) + " |", "|" + " --- |" * len(head)]
     for n, runs in summaries.items():
@@ -340,6 +358,7 @@ def fleet_table(summaries: dict[int, list[dict]], level: float) -> list[str]:
             row.append(f"{np.mean(at) * 1000:.2f}" if at else "")
         row.append(f"{np.median([s['rule_age_median'] for s in runs]):.0f} / "
                    f"{np.median([s['rule_age_p95'] for s in runs]):.0f}")  # fmt: skip
+        row.append(", ".join(f"{s['slices_held']} / {s['slices_lost']}" for s in runs))
         slices = _median([s["slices_to_level"] for s in runs])
         secs = _median([s["seconds_to_level"] for s in runs])
         each = ", ".join(f"{s['seconds_to_level']:.0f}" if s["seconds_to_level"] else "never"

@@ -3,7 +3,6 @@ graph needed)."""
 
 import math
 
-import numpy as np
 import pytest
 
 from freegait_gait.graph_bench import fleet_table, rule_age
@@ -57,15 +56,17 @@ def test_status_line():
 
 
 def test_rule_age_counts_the_slices_the_newest_rules_had_not_learned():
-    times = np.array([0.0, 1.0, 2.0, 3.0, 4.0])  # five slices of the fleet, one a second
-    rules = [(1.5, 1), (2.5, 3)]  # increments: 1 slice learned at 1.5 s, 3 at 2.5 s
-    # before any increment nothing is learned; slice 2 runs on 1 learned, slices 3 and 4 on 3
-    assert rule_age(times, rules).tolist() == [0, 1, 1, 0, 1]
+    # two robots; the log missed robot 1's slice 0 (a recorder that matched late)
+    log = [(0.0, 0, 0.02, False, 0), (1.0, 1, 0.02, False, 1), (2.0, 0, 0.02, False, 1),
+           (3.0, 0, 0.02, False, 2), (4.0, 1, 0.02, False, 2)]  # fmt: skip
+    rules = [(1.5, 1), (2.5, 3)]  # increments: 1 slice taken by 1.5 s, 3 by 2.5 s
+    # slices executed before each: 0, 1, 3 (robot 1 ran its 0 and 1), 4, 5; taken: 0, 0, 1, 3, 3
+    assert rule_age(log, rules).tolist() == [0, 1, 2, 1, 2]
 
 
 def test_fleet_table_gives_each_robot_counts_medians():
     def run(seconds, slices):
-        ages = {"rule_age_median": 2.0, "rule_age_p95": 5.0}
+        ages = {"rule_age_median": 2.0, "rule_age_p95": 5.0, "slices_lost": 0, "slices_held": 1}
         return {"slices_per_s": 10.0, "curve": {}, "slices_to_level": slices,
                 "seconds_to_level": seconds, **ages}  # fmt: skip
 
@@ -73,5 +74,6 @@ def test_fleet_table_gives_each_robot_counts_medians():
                  2: [run(10.0, 200), run(20.0, 400), run(12.0, 240)]}  # fmt: skip
     _, _, one, two = fleet_table(summaries, 0.025)
     # one robot: the run that never reached the level counts as the slowest, the median is 40 s
-    assert one.split(" | ")[3:] == ["400", "40", "1.00", "30, 40, never |"]
-    assert two.split(" | ")[3:] == ["240", "12", "3.33", "10, 20, 12 |"]
+    assert one.split(" | ")[2:4] == ["2 / 5", "1 / 0, 1 / 0, 1 / 0"]  # age; held / lost
+    assert one.split(" | ")[4:] == ["400", "40", "1.00", "30, 40, never |"]
+    assert two.split(" | ")[4:] == ["240", "12", "3.33", "10, 20, 12 |"]
