@@ -22,17 +22,20 @@ from freegait_learner.partial_rules import FEATURES, PartialRuleLearner, RuleSet
 
 
 def per_slice(walk: Callable[[int], object], slices: int, warmup: int, repeats: int):
-    """Seconds per slice of ``walk(n)`` over the slices after ``warmup`` (best of ``repeats``),
-    and what ``walk(slices)`` returned."""
-    best, result = float("inf"), None
+    """Seconds per slice of ``walk(n)`` over the slices after ``warmup``: the best of
+    ``repeats`` runs of ``slices`` minus the best of as many runs of ``warmup`` (the best of each
+    apart: the least disturbed runs; the best of their differences would pick a run whose
+    warm-up was disturbed and come out too small, even negative), and what ``walk(slices)``
+    returned."""
+    short, long, result = float("inf"), float("inf"), None
     for _ in range(repeats):
         start = time.perf_counter()
         walk(warmup)
         middle = time.perf_counter()
         result = walk(slices)
         end = time.perf_counter()
-        best = min(best, (end - middle) - (middle - start))
-    return best / (slices - warmup), result
+        short, long = min(short, middle - start), min(long, end - middle)
+    return (long - short) / (slices - warmup), result
 
 
 def learned_bytes(learner) -> tuple[int | None, int]:

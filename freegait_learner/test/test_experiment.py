@@ -151,6 +151,22 @@ def test_learning_curve_table_comes_from_the_runs(tmp_path, capsys):
             curve_main([*args, "--set", bad, "--out", str(out)])
 
 
+def test_the_time_per_slice_is_the_best_long_run_minus_the_best_short_one(monkeypatch):
+    from freegait_learner import benchmark
+
+    # A clock the walks advance: 2 ms a slice, and a disturbance of 0.5 s in the first warm-up.
+    # The best difference of one repeat's runs would take that repeat: (2.0 - 0.7) / 900 slices.
+    clock, disturbed = [0.0], [0.5]
+    monkeypatch.setattr(benchmark.time, "perf_counter", lambda: clock[0])
+
+    def walk(n):
+        clock[0] += 0.002 * n + (disturbed.pop() if disturbed and n == 100 else 0.0)
+        return n
+
+    seconds, result = benchmark.per_slice(walk, 1000, 100, repeats=2)
+    assert seconds == pytest.approx(0.002) and result == 1000
+
+
 def test_benchmark_rows_at_the_rule_cap():
     from freegait_learner import benchmark
 
@@ -160,7 +176,7 @@ def test_benchmark_rows_at_the_rule_cap():
     assert [r["name"] for r in rows] == ["ccn (hand-coded)", *names, "ccn on the MuJoCo body"]
     by = dict(zip(names, rows[1:-1], strict=True))
     # times are figures to print, not to test: a machine's speed varies, and over this short
-    # window the difference of two runs that gives a time per slice can even come out negative
+    # window the difference of two runs that gives a time per slice can come out negative
     assert all(math.isfinite(r["seconds"]) for r in rows)
     for kind in ("paper", "margins"):
         partial, q = by[f"partial_rules, {kind} features"], by[f"q_learning, {kind} features"]
