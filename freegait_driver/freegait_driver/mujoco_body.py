@@ -127,39 +127,32 @@ class Body:
         joints = ids(mujoco.mjtObj.mjOBJ_JOINT, parts)
         self.qpos = m.jnt_qposadr[joints]
         self.ranges = m.jnt_range[joints].reshape(6, 3, 2)
-        self._hips, self._yaw = self.hips.tolist(), self.mount_yaw.tolist()
-        self._limits = self.ranges.tolist()  # per leg, per joint: (low, high)
+        self.low, self.high = self.ranges[..., 0].copy(), self.ranges[..., 1].copy()
         self._foot_leg = {int(g): leg for leg, g in enumerate(self.feet_geoms)}
 
     def inverse_kinematics(self, feet: np.ndarray) -> np.ndarray:
         """shape (6, 3): the joint angles that put each foot at ``feet`` (body frame), the knee
         above the line from the femur joint to the foot. ValueError for a foot out of reach or
-        beyond a joint's range. (Leg by leg in plain Python: it runs at every control step, and
-        numpy's overhead on arrays of six is most of its time.)"""
+        beyond a joint's range."""
+        rel = np.asarray(feet, dtype=np.float64) - self.hips
+        coxa = np.arctan2(rel[:, 1], rel[:, 0]) - self.mount_yaw
+        coxa = (coxa + np.pi) % (2.0 * np.pi) - np.pi
+        reach = np.hypot(rel[:, 0], rel[:, 1]) - self.coxa  # along the leg, from the femur joint
+        down = -rel[:, 2]
         a, b = self.femur, self.tibia
-        angles, far, outside = [], [], []
-        feet = np.asarray(feet, dtype=np.float64).tolist()
-        for leg, ((x, y, z), (hx, hy, hz), yaw, limits) in enumerate(
-            zip(feet, self._hips, self._yaw, self._limits, strict=True)
-        ):
-            dx, dy, down = x - hx, y - hy, hz - z
-            coxa = (math.atan2(dy, dx) - yaw + math.pi) % (2.0 * math.pi) - math.pi
-            reach = math.hypot(dx, dy) - self.coxa  # along the leg, from the femur joint
-            cos_knee = (reach * reach + down * down - a * a - b * b) / (2.0 * a * b)
-            if abs(cos_knee) > 1.0:
-                far.append(leg + 1)
-                continue
-            knee = math.acos(cos_knee)
-            femur = math.atan2(down, reach) - math.atan2(b * math.sin(knee), a + b * math.cos(knee))
-            (c0, c1), (f0, f1), (k0, k1) = limits
-            if not (c0 <= coxa <= c1 and f0 <= femur <= f1 and k0 <= knee <= k1):
-                outside.append(leg + 1)
-            angles.append((coxa, femur, knee))
-        if far:
-            raise ValueError(f"feet out of reach: legs {far}")
-        if outside:
-            raise ValueError(f"joint range exceeded: legs {outside}")
-        return np.array(angles)
+        cos_knee = (reach**2 + down**2 - a * a - b * b) / (2.0 * a * b)
+        if np.any(np.abs(cos_knee) > 1.0):
+            far = np.flatnonzero(np.abs(cos_knee) > 1.0)
+            raise ValueError(f"feet out of reach: legs {[int(leg) + 1 for leg in far]}")
+        knee = np.arccos(cos_knee)
+        femur = np.arctan2(down, reach) - np.arctan2(b * np.sin(knee), a + b * np.cos(knee))
+        angles = np.empty((len(rel), 3))  # cheaper than np.stack at every control step
+        angles[:, 0], angles[:, 1], angles[:, 2] = coxa, femur, knee
+        outside = (angles < self.low) | (angles > self.high)
+        if outside.any():
+            legs = sorted({int(leg) + 1 for leg in np.flatnonzero(outside.any(axis=1))})
+            raise ValueError(f"joint range exceeded: legs {legs}")
+        return angles
 
     def stand(self, feet: np.ndarray, height: float = STAND_HEIGHT) -> None:
         """Put the body level at ``height`` above the floor, the joints at the angles that place
@@ -182,11 +175,12 @@ class Body:
         """shape (6,): the normal force of the floor on each foot [N]."""
         forces = np.zeros(6)
         wrench = np.zeros(6)
-        for k, (g1, g2) in enumerate(self.data.contact.geom.tolist()):
-            leg = self._foot_leg.get(g1, self._foot_leg.get(g2))
-            if leg is not None:
+        for k, pair in enumerate(self.data.contact.geom.tolist()):  # the two geoms of each
+            legs = [self._foot_leg[g] for g in pair if g in self._foot_leg]
+            if legs:
                 mujoco.mj_contactForce(self.model, self.data, k, wrench)
-                forces[leg] += wrench[0]
+                for leg in legs:
+                    forces[leg] += wrench[0]
         return forces
 
     def stability_margin(self, contact: np.ndarray) -> float:
