@@ -71,6 +71,11 @@ SLICE_DEADLINE = 60.0
 out (on a loaded machine a graph can take seconds to start)."""
 
 
+def _seconds(stamp) -> float:
+    """A message stamp in seconds."""
+    return stamp.sec + stamp.nanosec * 1e-9
+
+
 class Ping(Node):
     """The robot's side of the bare round trip: leg states out, a step command back, next."""
 
@@ -112,23 +117,22 @@ class RobotClock(Node):
     def on_diagnostics(self, msg: DiagnosticArray) -> None:
         for status in msg.status:
             if status.name.endswith(ROBOT_STATUS):
-                stamp = msg.header.stamp.sec + msg.header.stamp.nanosec * 1e-9
+                stamp = _seconds(msg.header.stamp)
                 slice_ = next(int(kv.value) for kv in status.values if kv.key == "slice")
                 self.ticks.append((stamp, slice_))
 
 
 class FleetRewards(Node):
     """An outside subscriber to every robot's rewards: (time, robot, advance [m], held, slice) of
-    each slice,
-    once, to the learner's rule increments: (time, slices learned in all), and to its count of
-    slices lost (diagnostics: the count a second before the run ends). The times are the
-    messages' stamps, when the robot executed the slice and when the learner published (by
+    each slice, once; to the learner's rule increments: (time, slices taken in all); and to its
+    count of slices lost (diagnostics: the count a second before the run ends). The times are
+    the messages' stamps, when the robot executed the slice and when the learner published (by
     arrival, the slices a late subscriber gets from the history would all count as arriving at
     once)."""
 
     def __init__(self, names: list[str], **kwargs) -> None:
         super().__init__("bench_fleet", **kwargs)
-        self.log: list[tuple[float, int, float]] = []
+        self.log: list[tuple[float, int, float, bool, int]] = []
         self.rules: list[tuple[float, int]] = []
         self.lost: dict[str, int] = {}  # the learner's count of each robot's slices lost
         self.seen: set[tuple[int, int]] = set()
@@ -148,13 +152,12 @@ class FleetRewards(Node):
                     self.lost[kv.key] = int(kv.value)
 
     def on_rules(self, msg: RuleSet) -> None:
-        self.rules.append((msg.header.stamp.sec + msg.header.stamp.nanosec * 1e-9, msg.slice))
+        self.rules.append((_seconds(msg.header.stamp), msg.slice))
 
     def on_reward(self, robot: int, msg: Reward) -> None:
         if (robot, msg.slice) not in self.seen:
             self.seen.add((robot, msg.slice))
-            stamp = msg.header.stamp.sec + msg.header.stamp.nanosec * 1e-9
-            self.log.append((stamp, robot, msg.advance, msg.held, msg.slice))
+            self.log.append((_seconds(msg.header.stamp), robot, msg.advance, msg.held, msg.slice))
 
 
 def _run(cmd: list[str], domain: int) -> subprocess.Popen:
@@ -299,10 +302,11 @@ def rule_age(log, rules: list[tuple[float, int]]) -> np.ndarray:
     stamps = np.array([t for t, _ in rules])
     taken = np.array([0] + [n for _, n in rules])
     ran: dict[int, int] = {}  # each robot's slices executed so far
-    before = []
+    total, before = 0, []  # the fleet's: sum(ran.values())
     for _, robot, _, _, slice_ in log:
-        before.append(sum(ran.values()))
-        ran[robot] = max(ran.get(robot, 0), slice_ + 1)
+        before.append(total)
+        now = max(ran.get(robot, 0), slice_ + 1)
+        total, ran[robot] = total + now - ran.get(robot, 0), now
     newest = np.searchsorted(stamps, [t for t, *_ in log], side="right")
     return np.array(before) - taken[newest]
 
