@@ -87,6 +87,8 @@ def rule_set(rules, **change) -> RuleSet:
         (rule_set([rule(confidence_index=-1)]), "negative confidence"),
         (rule_set([rule(), rule()]), "duplicate rule ids"),
         (rule_set([rule(), rule(ids=6)], q=[0.04]), "different lengths"),
+        (rule_set([rule()], robots=["robot1", "robot2"], robots_next=[4, 0]), None),
+        (rule_set([rule()], robots=["robot1", "robot2"], robots_next=[4]), "2 robots but 1 next"),
         (rule_set([rule()], beta=1.0), "beta"),
         (rule_set([rule()], empty_rule_error=math.inf), "empty rule error"),
         (rule_set([rule()], removed_ids=list(range(checks.MAX_RULES + 1))), "too many"),

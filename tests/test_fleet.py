@@ -12,6 +12,7 @@ from diagnostic_msgs.msg import DiagnosticArray
 from rclpy.node import Node
 from rclpy.parameter import Parameter
 
+from freegait_gait.node import GaitNode, GaitNodeConfig
 from freegait_learner.node import DIAGNOSTIC_NAME as LEARNER_DIAGNOSTICS
 from freegait_learner.node import LearnerNode
 from freegait_msgs.contract import (
@@ -26,6 +27,7 @@ from freegait_msgs.contract import (
     STREAM_QOS,
 )
 from freegait_msgs.msg import Experience, LegStates, Reward, RuleSet
+from freegait_sim.node import SimNode
 
 
 def test_the_learner_keeps_each_robots_slices_apart(graph):
@@ -100,7 +102,8 @@ def test_a_learner_that_falls_behind_beyond_the_history_counts_what_it_lost(grap
 
 def test_a_lockstep_fleet_of_four_loses_no_slice(graph, tmp_path):
     # Four lockstep robots and their gaits as processes, the learner in this process: the robots
-    # wait for nobody and outrun it on two cores, yet it learns every slice they executed.
+    # would outrun it on two cores, but each gait waits when its robot is max_lead slices ahead
+    # of the learner, which learns every slice they executed.
     robots_only = tmp_path / "robots.yaml"
     fleet = yaml.safe_load((CONFIG / "graph_fleet.yaml").read_text())
     fleet["nodes"] = [n for n in fleet["nodes"] if not n.get("fleet")]
@@ -110,8 +113,14 @@ def test_a_lockstep_fleet_of_four_loses_no_slice(graph, tmp_path):
     launcher = start_graph(robots_only, CONFIG / "experiment.yaml", domain=graph.domain,
                            extra=("--robots", "4"))  # fmt: skip
     try:
-        graph.spin_until(lambda: all(s.latest >= 300 for s in learner.streams), timeout=120)
-        lag = max(s.lag for s in learner.streams)
+        lags = []
+        graph.spin_until(
+            lambda: (
+                lags.append(max(s.lag for s in learner.streams))
+                or all(s.latest >= 300 for s in learner.streams)
+            ),
+            timeout=120,
+        )
     finally:
         launcher.send_signal(signal.SIGINT)
         out, _ = launcher.communicate(timeout=60)
@@ -122,7 +131,34 @@ def test_a_lockstep_fleet_of_four_loses_no_slice(graph, tmp_path):
     assert [s.first for s in learner.streams] == [0] * 4 and executed >= 1200
     assert all(s.lost == 0 for s in learner.streams)
     assert learner.learned + sum(s.held for s in learner.streams) == executed
-    print(f"learner lag when the robots reached slice 300: up to {lag} slices")
+    assert max(lags) <= GaitNodeConfig.max_lead + 1
+    print(f"learner lag until the robots reached slice 300: up to {max(lags)} slices")
+
+
+def test_a_fleet_gait_waits_when_its_robot_runs_too_far_ahead_of_the_learner(graph):
+    # A fleet's robot (rules_in_step false) whose learner stops: its gait acts on at most
+    # max_lead slices the learner has not taken, then waits; the robot stands there (lockstep)
+    # and walks on once the learner catches up, which never falls further behind or loses one.
+    fleet = [Parameter("strategy", value="learned"), Parameter("rules_in_step", value=False),
+             Parameter("max_lead", value=5)]  # fmt: skip
+    graph.add(SimNode, namespace="/robot1")
+    gait = graph.add(GaitNode, namespace="/robot1", parameter_overrides=fleet)
+    learner = graph.add(
+        LearnerNode, namespace="/robot1", parameter_overrides=[Parameter("robots", value="robot1")]
+    )
+    graph.spin_until(lambda: (gait.last_slice or 0) >= 20, timeout=30)
+    graph.executor.remove_node(learner)
+    graph.spin_until(
+        lambda: gait.waiting is not None and gait.waiting.slice - gait.learner_at[1] > 5
+    )
+    stopped = gait.waiting.slice
+    assert (gait.last_slice, stopped) == (gait.learner_at[1] + 5, gait.learner_at[1] + 6)
+    graph.executor.add_node(learner)
+    stream, lags = learner.streams[0], []
+    graph.spin_until(
+        lambda: lags.append(stream.lag) or gait.last_slice >= stopped + 100, timeout=60
+    )
+    assert max(lags) <= 6 and stream.lost == 0
 
 
 def test_a_fleet_of_two_walks_and_learns_into_one_rule_set(graph):

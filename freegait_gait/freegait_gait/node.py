@@ -75,6 +75,14 @@ class GaitNodeConfig:
         "slice before (lockstep: the run over the graph is the in-process one); false: it acts "
         "with the latest rules it has (several robots feed one learner).",
     )
+    max_lead: int = param(
+        50,
+        "rules_in_step false: the most slices this robot may run ahead of the learner (its next "
+        "slice to learn from this robot, in the rules' robots_next) before the gait waits for it, "
+        "so that a learner slower than the fleet slows the robots instead of losing their slices "
+        "(the experience history holds 1000) or acting on rules thousands of slices old; 0: "
+        "never wait.",
+    )
 
 
 class GaitNode(Node):
@@ -84,7 +92,13 @@ class GaitNode(Node):
         super().__init__("freegait_gait", **kwargs)
         self.strategies = available_strategies()
         config = declare_parameters(self, GaitNodeConfig)
-        self.seed, self.rules_in_step = config.seed, config.rules_in_step
+        self.seed, self.rules_in_step, self.max_lead = (
+            config.seed,
+            config.rules_in_step,
+            config.max_lead,
+        )
+        self.robot = self.get_namespace().strip("/")  # as the learner names this robot
+        self.learner_at: tuple[int, int] | None = None  # newest (stamp [ns], robot's next slice)
         self.strategy = self._build(config.strategy)
         self.add_on_set_parameters_callback(self.on_set_parameters)
         self.last_slice: int | None = None
@@ -135,6 +149,7 @@ class GaitNode(Node):
         reason = checks.rule_set(msg) or self.from_the_future(msg.header.stamp)
         if not self.inputs.accept(RULES_SNAPSHOT if msg.snapshot else RULES, reason):
             return
+        self.take_progress(msg)
         if not on_rules(msg) and not msg.snapshot:
             self.get_logger().warn(
                 f"rule increment for slice {msg.slice} does not continue the rules held: kept "
@@ -142,6 +157,21 @@ class GaitNode(Node):
                 throttle_duration_sec=1.0,
             )
         self.retry_waiting()
+
+    def take_progress(self, msg: RuleSet) -> None:
+        """This robot's next slice for the learner, from the newest rule message that has it."""
+        if self.robot not in msg.robots:
+            return
+        stamp = Time.from_msg(msg.header.stamp).nanoseconds
+        if self.learner_at is None or stamp >= self.learner_at[0]:
+            self.learner_at = (stamp, int(msg.robots_next[msg.robots.index(self.robot)]))
+
+    def ahead_of_learner(self, slice_: int) -> bool:
+        """A fleet's gait (rules_in_step false) must wait: its robot is more than max_lead slices
+        ahead of what the learner has taken from it."""
+        if self.rules_in_step or not self.max_lead or self.learner_at is None:
+            return False
+        return slice_ - self.learner_at[1] > self.max_lead
 
     def from_the_future(self, stamp) -> str | None:
         """Rule messages are ordered by their stamps (the learner's clock): one stamped far ahead
@@ -178,6 +208,9 @@ class GaitNode(Node):
             "waiting for slice": None if self.waiting is None else self.waiting.slice,
             "waited [s]": round(waited, 1),
             "states answered again": self.repeats,
+            "learner's next slice of this robot": None
+            if self.learner_at is None
+            else self.learner_at[1],
         } | self.inputs.counts
         self.pub_diag.publish(diagnostics(self, DIAGNOSTIC_NAME, values, problems))
 
@@ -194,8 +227,12 @@ class GaitNode(Node):
             self.pub_command.publish(self.answered[1])
             return
         ready = getattr(self.strategy, "ready", None)
-        if ready is not None and not ready(msg.slice if self.rules_in_step else None):
-            self.waiting = msg  # lockstep determinism: act on slice k with the rules of k - 1
+        if ready is not None and (
+            not ready(msg.slice if self.rules_in_step else None) or self.ahead_of_learner(msg.slice)
+        ):
+            # lockstep determinism: act on slice k with the rules of k - 1; a fleet: not too far
+            # ahead of the learner
+            self.waiting = msg
             self.waiting_since = self.waiting_since or time.monotonic()
             return
         self.waiting_since = None  # nothing waits any more

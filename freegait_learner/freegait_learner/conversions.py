@@ -27,10 +27,13 @@ def rule_set_msg(
     stamp: Time,
     changed_ids: list[int] | None = None,
     removed_ids: list[int] | None = None,
+    robots: dict[str, int] | None = None,
 ) -> RuleSetMsg:
     """A snapshot (``changed_ids`` None) or an increment: the rules with ``changed_ids`` and the
     ids removed since the previous message. ``stamp``: when it is published (it orders the
-    messages, see ``RuleMirror.stale``)."""
+    messages, see ``RuleMirror.stale``). ``robots``: each robot's next slice to learn from (a
+    fleet's learner)."""
+    robots = robots or {}
     snapshot = changed_ids is None
     rows = slice(None) if snapshot else np.flatnonzero(np.isin(rules.ids, changed_ids))
     return RuleSetMsg(
@@ -44,6 +47,8 @@ def rule_set_msg(
         beta=params.beta,
         eta=params.eta,
         **{name: getattr(params, name) for name in EVALUATION},
+        robots=list(robots),
+        robots_next=list(robots.values()),
     )
 
 

@@ -91,8 +91,8 @@ class Stream:
 
     def __init__(self, node: LearnerNode, namespace: str) -> None:
         self.node = node
-        prefix = f"/{namespace.strip('/')}/" if namespace else ""
-        self.name = namespace or "robot"
+        self.name = namespace.strip("/") or "robot"
+        prefix = f"/{self.name}/" if namespace else ""
         self.topic, self.states_topic = prefix + EXPERIENCE, prefix + LEG_STATES
         self.next: int | None = None  # the next slice to learn from
         self.latest = -1  # the slice of the robot's newest leg states
@@ -311,7 +311,9 @@ class LearnerNode(Node):
             self.save()  # before the rules go out: whatever acted on them is in the file
         stamp = self.get_clock().now().to_msg()
         self.pub_rules.publish(
-            rule_set_msg(self.learner.rules, self.params, label, stamp, changed, removed)
+            rule_set_msg(
+                self.learner.rules, self.params, label, stamp, changed, removed, self.progress()
+            )
         )
         if self.config.snapshot_every and label % self.config.snapshot_every == 0:
             self.publish_snapshot(stream, label)
@@ -373,7 +375,16 @@ class LearnerNode(Node):
     def publish_snapshot(self, stream: Stream, label: int | None = None) -> None:
         stamp = self.get_clock().now().to_msg()
         label = self.label(stream) if label is None else label
-        self.pub_snapshot.publish(rule_set_msg(self.learner.rules, self.params, label, stamp))
+        msg = rule_set_msg(self.learner.rules, self.params, label, stamp, robots=self.progress())
+        self.pub_snapshot.publish(msg)
+
+    def progress(self) -> dict[str, int]:
+        """Several robots: each one's next slice to learn from, what its gait's ``max_lead``
+        counts from (0 before its run has started here: the gait waits after max_lead slices
+        until the learner takes its slices); one robot: nothing (its rules' label is its slice)."""
+        if not self.fleet:
+            return {}
+        return {s.name: s.next or 0 for s in self.streams}
 
 
 def main(args: list[str] | None = None) -> int:

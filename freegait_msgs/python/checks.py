@@ -104,6 +104,8 @@ def rule_set(msg) -> str | None:
         return f"{n} rules / {len(msg.removed_ids)} removed ids: too many"
     if any(len(getattr(msg, field)) != n for field in RULE_FIELDS):
         return "rule arrays of different lengths"
+    if len(msg.robots) != len(msg.robots_next):
+        return f"{len(msg.robots)} robots but {len(msg.robots_next)} next slices"
     if not (0.0 < msg.beta < 1.0 and msg.eta > 0.0 and math.isfinite(msg.eta)):
         return f"beta {msg.beta} / eta {msg.eta} out of range"
     if not (math.isfinite(msg.empty_rule_error) and msg.empty_rule_error >= 0.0):
