@@ -56,8 +56,13 @@ def add_sim(graph, seed: int) -> SimNode:
 
 @pytest.mark.parametrize(
     "switches",
-    [{}, {"n_step": 3, "gamma": 0.8, "average_values": True}, {"features": "margins"}],
-    ids=["paper", "n_step", "margins"],
+    [
+        {},
+        {"n_step": 3, "gamma": 0.8, "average_values": True},
+        {"features": "margins"},
+        {"consolidate": 100},
+    ],
+    ids=["paper", "n_step", "margins", "consolidate"],
 )
 def test_lockstep_learning_over_dds_equals_the_in_process_run(graph, switches):
     add_sim(graph, SEED)

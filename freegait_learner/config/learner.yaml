@@ -44,5 +44,7 @@
     n_step: 1
     # The target scaled by c = 1 - gamma: values about a reward's size [m per slice] whatever gamma and n_step, and the bootstrapped value damped to (1 - gamma) gamma^n (our switch, freegait_learner.returns; off: discounted sums, the paper's).
     average_values: false
+    # Slices learned after which the learner consolidates what it knows: it acts greedily (no exploration), creates no rules, and each rule's q and e average all its updates (no learning-rate floor alpha) (our switch; 0: never, the paper's; docs/learner.md, "Online learning that stops paying").
+    consolidate: 0
     # The situation's features: paper, the paper's 12 bits; margins, those and two bits per leg on its rear margin, below 10 mm and below 25 mm (24 bits, beyond the paper; docs/learner.md).
     features: paper

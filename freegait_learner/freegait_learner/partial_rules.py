@@ -105,6 +105,13 @@ class PartialRuleParams:
         "gamma and n_step, and the bootstrapped value damped to (1 - gamma) gamma^n (our switch, "
         "freegait_learner.returns; off: discounted sums, the paper's).",
     )
+    consolidate: int = param(
+        0,
+        "Slices learned after which the learner consolidates what it knows: it acts greedily "
+        "(no exploration), creates no rules, and each rule's q and e average all its updates "
+        "(no learning-rate floor alpha) (our switch; 0: never, the paper's; docs/learner.md, "
+        "\"Online learning that stops paying\").",
+    )
     features: str = param(
         "paper",
         "The situation's features: paper, the paper's 12 bits; margins, those and two bits per "
@@ -311,6 +318,12 @@ def winners(rules: RuleSet, situation: int, params: PartialRuleParams) -> np.nda
     return ranked(rules, situation, params, 1)[0]
 
 
+def consolidating(rules: RuleSet, params: PartialRuleParams) -> bool:
+    """Whether ``params.consolidate`` slices have been learned (the empty rule's updates: it
+    predicts every slice)."""
+    return 0 < params.consolidate <= rules.updates[0]
+
+
 def evaluate(
     rules: RuleSet,
     situation: int,
@@ -362,8 +375,10 @@ class PartialRuleLearner:
         self.updated_ids: list[int] = []
 
     def act(self, situation: int, rng: np.random.Generator) -> int:
-        """Choose the action (index into ``ACTIONS``) for ``situation``; remember it for learn."""
-        ev = evaluate(self.rules, situation, self.params, rng)
+        """Choose the action (index into ``ACTIONS``) for ``situation``; remember it for learn.
+        Consolidating: the greedy action."""
+        explore = not consolidating(self.rules, self.params)
+        ev = evaluate(self.rules, situation, self.params, rng, explore)
         self._last = (situation, ev.action)
         return ev.action
 
@@ -392,6 +407,8 @@ class PartialRuleLearner:
             raise RuntimeError("learn() before act() or observe()")
         p, r = self.params, self.rules
         self.created_ids, self.removed_ids, self.updated_ids = [], [], []
+        settled = consolidating(r, p)
+        alpha = 0.0 if settled else p.alpha
         ready = self.returns.push(*self._last, reward, stream)
         if ready is None:
             self.target = None
@@ -411,18 +428,18 @@ class PartialRuleLearner:
         q_old = r.q[rows]
         error = np.abs(target - q_old)
         n = r.updates[rows]
-        m = np.maximum(p.alpha, 1.0 / (n + 1.0))
+        m = np.maximum(alpha, 1.0 / (n + 1.0))
         r.q[rows] = q_old + m * (target - q_old)
         # The error keeps its value before the first update as one sample (1/(n + 2)): with m = 1
         # the first update would set e = |q* - q| = 0 whenever the first target equals the
         # initial q (a robot that does not move: 0 = 0). e of the empty rule is the floor of
         # every interval, so that would end exploration for good.
-        r.e[rows] = r.e[rows] + np.maximum(p.alpha, 1.0 / (n + 2.0)) * (error - r.e[rows])
+        r.e[rows] = r.e[rows] + np.maximum(alpha, 1.0 / (n + 2.0)) * (error - r.e[rows])
         inside = error <= 2.0 * eps
         r.i[rows] = np.where(inside, r.i[rows] + 1, np.maximum(r.i[rows] - 1, 0))
         r.updates[rows] += 1
         self.updated_ids = r.ids[rows].tolist()
-        if abs(target - prediction) > (miss_at if p.create_on_miss else r.e[0]):
+        if not settled and abs(target - prediction) > (miss_at if p.create_on_miss else r.e[0]):
             self._create(rows, error, target, rng)
         if len(r) > p.mu:
             self._eliminate()

@@ -40,6 +40,11 @@ class QLearningParams:
         "The target scaled by 1 - gamma, as the partial-rule learner's average_values; "
         "initial_q is then compared with a reward, not a return.",
     )
+    consolidate: int = param(
+        0,
+        "Slices learned after which the learner consolidates, as the partial-rule learner's: "
+        "greedy (no epsilon), and each entry's Q the average of all its updates (0: never).",
+    )
     features: str = param(
         "paper",
         "The situation's features, as the partial-rule learner's: paper (12 bits) or margins (24).",
@@ -57,18 +62,24 @@ class QLearner:
     def __init__(self, params: QLearningParams | None = None) -> None:
         self.params = params or QLearningParams()
         self.q: dict[int, np.ndarray] = {}
+        self.n: dict[int, np.ndarray] = {}  # each entry's updates
+        self.learned = 0  # slices learned
         self.unmet = np.full(len(ACTIONS), self.params.initial_q)
         self.unmet.flags.writeable = False
         self._last: tuple[int, int] | None = None
         self.returns = Returns(self.params.n_step, self.params.gamma, self.params.average_values)
 
     def act(self, situation: int, rng: np.random.Generator) -> int:
-        explore = rng.random() < self.params.epsilon
+        explore = rng.random() < self.params.epsilon and not self.consolidating
         row = self.values(situation)
         best = np.flatnonzero(row == row.max())
         action = int(rng.integers(len(ACTIONS))) if explore else int(rng.choice(best))
         self._last = (situation, action)
         return action
+
+    @property
+    def consolidating(self) -> bool:
+        return 0 < self.params.consolidate <= self.learned
 
     def observe(self, situation: int, action: int) -> None:
         """Record the situation and the action executed (when another component chose it)."""
@@ -91,7 +102,11 @@ class QLearner:
         s, a, part = ready
         target = part + self.returns.discount * self.values(next_situation).max()
         row = self.q.setdefault(s, self.unmet.copy())
-        row[a] += self.params.alpha * (target - row[a])
+        n = self.n.setdefault(s, np.zeros(len(ACTIONS)))
+        rate = 1.0 / (n[a] + 1.0) if self.consolidating else self.params.alpha
+        row[a] += rate * (target - row[a])
+        n[a] += 1
+        self.learned += 1
 
     def cut(self, stream: Hashable = 0) -> None:
         """The stream of slices breaks: the slices waiting for their target are dropped."""

@@ -144,6 +144,50 @@ def test_creation_and_elimination_invariants():
     assert created > 100 and removed > 50  # both mechanisms were exercised
 
 
+def test_a_consolidating_learner_creates_no_rule_and_averages_its_updates():
+    learner = PartialRuleLearner(PartialRuleParams(consolidate=200))
+    created = [len(learner.created_ids) for learner in walk(learner, 400)]
+    assert sum(created[:200]) > 50 and sum(created[200:]) == 0
+    r = learner.rules
+    ids = r.ids.tolist()
+    learner.observe(situation=0, action=0)
+    before = r.q[0], int(r.updates[0])
+    learner.learn(reward=0.05, next_situation=0, rng=np.random.default_rng(0))
+    # no floor alpha: the empty rule averages its updates, 1/(n+1) with n in the hundreds
+    target = learner.target
+    assert r.q[0] == pytest.approx(before[0] + (target - before[0]) / (before[1] + 1))
+    assert r.ids.tolist() == ids and learner.created_ids == []
+
+
+def test_a_consolidating_learner_chooses_what_greedy_chooses():
+    learner = PartialRuleLearner(PartialRuleParams(consolidate=150))
+    for _ in walk(learner, 150):  # walk learns in place
+        pass
+    rng = np.random.default_rng(5)
+    for s in range(0, 4096, 7):
+        assert learner.act(s, rng) == learner.greedy(s)
+    # before it consolidates, exploration departs from greedy somewhere
+    young = PartialRuleLearner(PartialRuleParams())
+    for _ in walk(young, 150):
+        pass
+    assert any(young.act(s, rng) != young.greedy(s) for s in range(0, 4096, 7))
+
+
+def test_a_consolidating_q_learner_stops_exploring_and_averages():
+    learner = QLearner(QLearningParams(epsilon=1.0, alpha=0.5, consolidate=3, initial_q=0.0))
+    rng = np.random.default_rng(0)
+    for reward in (0.01, 0.02, 0.03):  # every action random (epsilon 1), rate 0.5
+        learner.act(5, rng)
+        learner.learn(reward, 5, rng)
+    learner.q[5][:] = 0.0
+    learner.q[5][4] = 0.01  # the greedy action
+    updates = int(learner.n[5][4])
+    assert all(learner.act(5, rng) == 4 for _ in range(20))
+    learner.learn(0.04, 5, rng)
+    target = 0.04 + learner.params.gamma * 0.01
+    assert learner.q[5][4] == pytest.approx(0.01 + (target - 0.01) / (updates + 1))
+
+
 JAIR = PartialRuleParams(
     eta=7.0, descend=False, fading=False, command_winners=False, tie_break=False,
     create_on_miss=False,
