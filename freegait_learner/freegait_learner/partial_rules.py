@@ -110,7 +110,7 @@ class PartialRuleParams:
         "Slices learned after which the learner consolidates what it knows: it acts greedily "
         "(no exploration), creates no rules, and each rule's q and e average all its updates "
         "(no learning-rate floor alpha) (our switch; 0: never, the paper's; docs/learner.md, "
-        "\"Online learning that stops paying\").",
+        '"Online learning that stops paying").',
     )
     features: str = param(
         "paper",
