@@ -16,7 +16,6 @@ from freegait_learner.partial_rules import (
     ACTIONS,
     PartialRuleParams,
     RuleSet,
-    consolidating,
     evaluate,
     situation,
     up_list,
@@ -66,8 +65,7 @@ class Learned:
     def decide(self, slice_: int, lifted: Sequence[bool], rear_margin: Sequence[float]) -> Decision:
         params = self.mirror.params
         s = situation(params.features, lifted, rear_margin)
-        rules = self.mirror.rules
-        action = evaluate(rules, s, params, self.rng, not consolidating(rules, params)).action
+        action = evaluate(self.mirror.rules, s, params, self.rng).action
         return decision(action, rear_margin)
 
 

@@ -335,12 +335,12 @@ def evaluate(
     from its winner's interval, [q - 2 eps, q + 2 eps] (``fading``: divided by sqrt(n + 1)), one
     draw per winning rule; the largest guess among the situation's actions is executed (with
     ``tie_break``, ties go to the action whose next most relevant rules predict more).
-    ``explore=False`` takes the winners' q (what the rules have learned; ``rng`` is not drawn
-    from)."""
+    ``explore=False``, or rules that are ``consolidating``, take the winners' q (what the rules
+    have learned; ``rng`` is not drawn from)."""
     top = ranked(rules, situation, params, 3 if params.tie_break else 1)
     w = top[0]
     guesses = rules.q[w].copy()
-    if explore:
+    if explore and not consolidating(rules, params):
         unique, index = np.unique(w, return_inverse=True)
         width = rules.blended_error(params)[unique]
         if params.fading:
@@ -375,10 +375,8 @@ class PartialRuleLearner:
         self.updated_ids: list[int] = []
 
     def act(self, situation: int, rng: np.random.Generator) -> int:
-        """Choose the action (index into ``ACTIONS``) for ``situation``; remember it for learn.
-        Consolidating: the greedy action."""
-        explore = not consolidating(self.rules, self.params)
-        ev = evaluate(self.rules, situation, self.params, rng, explore)
+        """Choose the action (index into ``ACTIONS``) for ``situation``; remember it for learn."""
+        ev = evaluate(self.rules, situation, self.params, rng)
         self._last = (situation, ev.action)
         return ev.action
 
