@@ -92,11 +92,8 @@ class GaitNode(Node):
         super().__init__("freegait_gait", **kwargs)
         self.strategies = available_strategies()
         config = declare_parameters(self, GaitNodeConfig)
-        self.seed, self.rules_in_step, self.max_lead = (
-            config.seed,
-            config.rules_in_step,
-            config.max_lead,
-        )
+        self.seed, self.rules_in_step = config.seed, config.rules_in_step
+        self.max_lead = config.max_lead
         self.robot = self.get_namespace().strip("/")  # as the learner names this robot
         self.learner_at: tuple[int, int] | None = None  # newest (stamp [ns], robot's next slice)
         self.strategy = self._build(config.strategy)
