@@ -2,9 +2,9 @@
 # The main job of the README:
 #   1. the tripod reference through the sim node over DDS (sim_node and tripod_probe, two
 #      processes, lockstep): advance per slice, sum of rewards, odometry;
-#   2. the hand-coded strategies and the full-state lookahead reference on the paper's
-#      scenarios, 10 seeds each (compare_gaits), on the per-leg ellipses and, for comparison,
-#      the disc model, written to out/compare.md;
+#   2. the hand-coded strategies on the paper's scenarios, 10 seeds each (compare_gaits), written
+#      to out/compare.md (the full-state lookahead reference, about 200 slices a slice, is a line
+#      of Fig. 1, step 4);
 #   3. the step sequence diagram of Fig. 2 (step_diagram): basic, ccn and the partial rules learned
 #      from the same posture, run without learning, written to out/step_diagram.png;
 #   4. Fig. 1: the partial rules learning online from scratch at the README's budget (20000
@@ -35,12 +35,11 @@ kill -TERM "$sim"
 wait "$sim"
 trap - EXIT
 
-echo "== 2. basic, ccn, tripod and the lookahead reference on the paper's scenarios (out/compare.md)"
-# The lookahead (full state, not reactive) costs about 200 slices a slice: a shorter run of it
-# here; the README's table comes from the same command without --lookahead-slices (30 min).
-"$ws/run" freegait_learner compare_gaits --per-seed --lookahead-slices 300 | tee "$out/compare.md"
-"$ws/run" freegait_learner compare_gaits --workspace-shape disc --strategies basic ccn tripod \
-  | tee -a "$out/compare.md"
+echo "== 2. basic, ccn and the tripod on the paper's scenarios (out/compare.md)"
+# docs/strategies.md's table adds the lookahead (full state, not reactive) to the same command:
+# at about 200 slices a slice it would be most of this job's time.
+"$ws/run" freegait_learner compare_gaits --per-seed --strategies basic ccn tripod \
+  | tee "$out/compare.md"
 
 echo "== 3. step sequence diagram from the posture of Fig. 2, hand-coded and learned"
 "$ws/run" freegait_learner step_diagram --strategies basic ccn learned --out "$out/step_diagram.png"
