@@ -223,14 +223,24 @@ class RuleSet:
         """shape (N,): rules whose view holds in ``situation``."""
         return (situation & self.view_mask) == self.view_values
 
-    def accordance(self, actions: np.ndarray = ACTIONS) -> np.ndarray:
-        """shape (N, len(actions)): rule r's command is part of action a (up masks)."""
-        return (actions[None, :] & self.command_mask[:, None]) == self.command_values[:, None]
+    def accordance(
+        self, actions: np.ndarray = ACTIONS, rows: np.ndarray | None = None
+    ) -> np.ndarray:
+        """shape (N, len(actions)): rule r's command is part of action a (up masks); of the rules
+        at ``rows`` only, given them."""
+        mask, values = self.command_mask, self.command_values
+        if rows is not None:
+            mask, values = mask[rows], values[rows]
+        return (actions[None, :] & mask[:, None]) == values[:, None]
 
-    def blended_error(self, params: PartialRuleParams) -> np.ndarray:
-        """epsilon = e c + e_empty (1 - c), shape (N,)."""
-        c = confidence(self.i, params.beta, params.eta)
-        return self.e * c + self.e[0] * (1.0 - c)
+    def blended_error(
+        self, params: PartialRuleParams, rows: np.ndarray | None = None
+    ) -> np.ndarray:
+        """epsilon = e c + e_empty (1 - c), shape (N,); of the rules at ``rows`` only, given
+        them."""
+        e, i = (self.e, self.i) if rows is None else (self.e[rows], self.i[rows])
+        c = confidence(i, params.beta, params.eta)
+        return e * c + self.e[0] * (1.0 - c)
 
     def find(self, vm: int, vv: int, cm: int, cv: int) -> bool:
         """Whether a rule with this view and command exists."""
@@ -298,17 +308,17 @@ def ranked(rules: RuleSet, situation: int, params: PartialRuleParams, depth: int
     """shape (depth, 18): for each action, its ``depth`` most relevant active rules in accordance
     with it, most relevant first (ties: the lowest row, the oldest rule); row 0, the empty rule,
     where it has fewer. Row 0 of the result are the winners (SPEC §3)."""
-    eps = rules.blended_error(params)
     rows = np.flatnonzero(rules.active(situation))
     if params.command_winners:
         rows = rows[(rules.command_mask[rows] != 0) | (rows == 0)]
-    rows = rows[np.lexsort((rows, eps[rows]))]
-    ok = rules.accordance()[rows]
-    rank = np.cumsum(ok, axis=0)
+    rows = rows[np.lexsort((rows, rules.blended_error(params, rows)))]
+    ok = rules.accordance(rows=rows)
+    actions = np.arange(len(ACTIONS))
     out = np.zeros((depth, len(ACTIONS)), dtype=np.int64)
-    for k in range(depth):
-        hit = ok & (rank == k + 1)
-        out[k] = np.where(hit.any(axis=0), rows[np.argmax(hit, axis=0)], 0)
+    for k in range(depth):  # each action's first rule in order, then struck off for the next
+        first = np.argmax(ok, axis=0)
+        out[k] = np.where(ok[first, actions], rows[first], 0)
+        ok[first, actions] = False
     return out
 
 
@@ -342,7 +352,7 @@ def evaluate(
     guesses = rules.q[w].copy()
     if explore and not consolidating(rules, params):
         unique, index = np.unique(w, return_inverse=True)
-        width = rules.blended_error(params)[unique]
+        width = rules.blended_error(params, unique)
         if params.fading:
             width = width / np.sqrt(rules.updates[unique] + 1.0)
         guesses += (rng.uniform(-2.0, 2.0, size=len(unique)) * width)[index]
@@ -416,8 +426,9 @@ class PartialRuleLearner:
         # r + gamma v(s') by default (n_step, average_values: freegait_learner.returns)
         target = part + self.returns.discount * float(np.max(self.values(next_situation)))
         self.target = target
-        rows = np.flatnonzero(r.active(situation) & r.accordance(ACTIONS[[action]])[:, 0])
-        eps = r.blended_error(p)[rows]
+        rows = np.flatnonzero(r.active(situation))
+        rows = rows[r.accordance(ACTIONS[[action]], rows)[:, 0]]
+        eps = r.blended_error(p, rows)
         # the prediction: the executed action's winner, the most relevant of these rows that can
         # win (with command_winners, not a rule with an empty command but the empty rule)
         can_win = (r.command_mask[rows] != 0) | (rows == 0) if p.command_winners else True

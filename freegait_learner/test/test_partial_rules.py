@@ -17,6 +17,7 @@ from freegait_learner.partial_rules import (
     evaluate,
     features,
     margin_features,
+    ranked,
     situation,
     up_list,
     valid,
@@ -271,6 +272,28 @@ def test_tied_guesses_go_to_the_action_the_next_rules_prefer():
     assert chosen & 0b1 and chosen & 0b1000
     plain = PartialRuleParams(tie_break=False)
     assert ACTIONS[evaluate(rules, 0, plain, None, explore=False).action] == 0b1
+
+
+def test_ranked_lists_each_actions_most_relevant_rules_in_order():
+    # Against the definition, rule by rule: for each action, the active rules in accordance with
+    # it, sorted by blended error (ties: the lower row), the first ``depth`` of them, the empty
+    # rule where there are fewer; on the rules of a learning run, in the situations it met.
+    params = PartialRuleParams(mu=150)
+    learner = PartialRuleLearner(params)
+    met = [stepped._last[0] for stepped in walk(learner, 600)]  # each slice's situation
+    r = learner.rules
+    eps = r.blended_error(params)
+    for s in set(met[-40:]):
+        top = ranked(r, s, params, 4)
+        for a, action in enumerate(ACTIONS):
+            rows = [
+                row for row in range(len(r))
+                if r.active(s)[row] and (action & r.command_mask[row]) == r.command_values[row]
+                and (r.command_mask[row] != 0 or row == 0)
+            ]  # fmt: skip
+            expected = sorted(rows, key=lambda row: (eps[row], row))[:4]
+            assert list(top[:, a]) == expected + [0] * (4 - len(expected))
+    assert len(r) > 100
 
 
 def test_rule_file_round_trip(tmp_path):
