@@ -46,5 +46,7 @@
     average_values: false
     # Slices learned after which the learner consolidates what it knows: it acts greedily (no exploration), creates no rules, and each rule's q and e average all its updates (no learning-rate floor alpha) (our switch; 0: never, the paper's; docs/learner.md, "Online learning that stops paying").
     consolidate: 0
+    # Once consolidating, each action is valued by the lowest q among its this many most relevant rules (the empty rule where it has fewer), not by its winner's alone: a rule fitted on a wider view is overruled by one that knows the situation better (our switch; 0 or 1: the winner's, the paper's; docs/learner.md, "Online learning that stops paying").
+    pessimism: 0
     # The situation's features: paper, the paper's 12 bits; margins, those and two bits per leg on its rear margin, below 10 mm and below 25 mm (24 bits, beyond the paper; docs/learner.md).
     features: paper

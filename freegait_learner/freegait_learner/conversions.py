@@ -52,7 +52,9 @@ def rule_set_msg(
     )
 
 
-EVALUATION = ("descend", "fading", "command_winners", "tie_break", "consolidate", "features")
+EVALUATION = (
+    "descend", "fading", "command_winners", "tie_break", "consolidate", "pessimism", "features"
+)  # fmt: skip
 """The learner's parameters that decide how actions are evaluated (and on which features),
 carried by every RuleSet (with beta and eta) so that an acting node evaluates exactly as the
 learner does."""

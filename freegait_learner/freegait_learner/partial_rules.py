@@ -112,6 +112,14 @@ class PartialRuleParams:
         "(no learning-rate floor alpha) (our switch; 0: never, the paper's; docs/learner.md, "
         '"Online learning that stops paying").',
     )
+    pessimism: int = param(
+        0,
+        "Once consolidating, each action is valued by the lowest q among its this many most "
+        "relevant rules (the empty rule where it has fewer), not by its winner's alone: a rule "
+        "fitted on a wider view is overruled by one that knows the situation better (our "
+        "switch; 0 or 1: the winner's, the paper's; docs/learner.md, \"Online learning that "
+        'stops paying").',
+    )
     features: str = param(
         "paper",
         "The situation's features: paper, the paper's 12 bits; margins, those and two bits per "
@@ -307,19 +315,24 @@ def lifted_mask(situation: int) -> int:
 def ranked(rules: RuleSet, situation: int, params: PartialRuleParams, depth: int) -> np.ndarray:
     """shape (depth, 18): for each action, its ``depth`` most relevant active rules in accordance
     with it, most relevant first (ties: the lowest row, the oldest rule); row 0, the empty rule,
-    where it has fewer. Row 0 of the result are the winners (SPEC §3)."""
+    where it has fewer. Row 0 of the result are the winners (SPEC §3); with ``pessimism`` k > 1,
+    once ``consolidating``, each action's winner is the rule of lowest q among its k most relevant
+    (the first of them on a tie)."""
     rows = np.flatnonzero(rules.active(situation))
     if params.command_winners:
         rows = rows[(rules.command_mask[rows] != 0) | (rows == 0)]
     rows = rows[np.lexsort((rows, rules.blended_error(params, rows)))]
     ok = rules.accordance(rows=rows)
     actions = np.arange(len(ACTIONS))
-    out = np.zeros((depth, len(ACTIONS)), dtype=np.int64)
-    for k in range(depth):  # each action's first rule in order, then struck off for the next
+    pessimism = params.pessimism if params.pessimism > 1 and consolidating(rules, params) else 0
+    out = np.zeros((max(depth, pessimism), len(ACTIONS)), dtype=np.int64)
+    for k in range(len(out)):  # each action's first rule in order, then struck off for the next
         first = np.argmax(ok, axis=0)
         out[k] = np.where(ok[first, actions], rows[first], 0)
         ok[first, actions] = False
-    return out
+    if pessimism:
+        out[0] = out[np.argmin(rules.q[out[:pessimism]], axis=0), actions]
+    return out[:depth]
 
 
 def winners(rules: RuleSet, situation: int, params: PartialRuleParams) -> np.ndarray:

@@ -296,6 +296,32 @@ def test_ranked_lists_each_actions_most_relevant_rules_in_order():
     assert len(r) > 100
 
 
+def test_pessimism_lets_a_less_relevant_rule_overrule_the_winner_once_consolidating():
+    # "always -> leg 1 up" (R1, q 0.05) is the most relevant rule of every action with leg 1 up;
+    # behind it "if leg 1 is down -> leg 1 up" (R2, a narrower view) predicts 0.01. With pessimism
+    # 2 those actions are worth 0.01 once the rules consolidate (10 slices learned), below the
+    # empty rule's 0.02 for the others, so the greedy action no longer lifts leg 1; before, and
+    # without pessimism, R1's 0.05 wins.
+    rows = [(0, 0, 0, 0), (0, 0, 0b1, 0b1), (0b1, 0, 0b1, 0b1)]
+    n = len(rows)
+    rules = RuleSet(
+        view_mask=np.array([r[0] for r in rows]), view_values=np.array([r[1] for r in rows]),
+        command_mask=np.array([r[2] for r in rows]), command_values=np.array([r[3] for r in rows]),
+        q=np.array([0.02, 0.05, 0.01]), e=np.array([0.02, 0.001, 0.002]),
+        i=np.full(n, 60), updates=np.array([10, 100, 100]), ids=np.arange(n), n_initial=n,
+        next_id=n,
+    )  # fmt: skip
+    leg1 = (ACTIONS & 0b1) != 0
+    for params, lifts_leg1 in (
+        (PartialRuleParams(consolidate=10), True),
+        (PartialRuleParams(consolidate=11, pessimism=2), True),
+        (PartialRuleParams(consolidate=10, pessimism=2), False),
+    ):
+        learner = PartialRuleLearner(params, rules)
+        assert bool(ACTIONS[learner.greedy(0)] & 0b1) == lifts_leg1, params
+        assert np.all(learner.values(0)[leg1] == (0.05 if lifts_leg1 else 0.01))
+
+
 def test_rule_file_round_trip(tmp_path):
     learner = PartialRuleLearner(PartialRuleParams(mu=80))
     for _ in walk(learner, 200):

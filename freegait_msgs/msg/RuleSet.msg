@@ -34,6 +34,8 @@ bool fading               # exploration intervals q +- 2 eps / sqrt(n + 1) rathe
 bool command_winners      # only rules with a command (and the empty rule) win an action
 bool tie_break            # tied guesses are ranked by the actions' next most relevant rules
 uint32 consolidate        # from this many slices learned (the empty rule's updates) on, greedy
+uint32 pessimism          # once consolidating, an action is valued by the lowest q of its this
+                          # many most relevant rules (0 or 1: its winner's)
 # Several robots (the learner's robots parameter): how far the learner has taken each robot's
 # slices, so that a gait acting with the latest rules waits when its robot runs too far ahead of
 # it (the gait's max_lead) instead of the learner losing slices. Empty with one robot (`slice`).
