@@ -231,15 +231,11 @@ class RuleSet:
         """shape (N,): rules whose view holds in ``situation``."""
         return (situation & self.view_mask) == self.view_values
 
-    def accordance(
-        self, actions: np.ndarray = ACTIONS, rows: np.ndarray | None = None
-    ) -> np.ndarray:
-        """shape (N, len(actions)): rule r's command is part of action a (up masks); of the rules
-        at ``rows`` only, given them."""
-        mask, values = self.command_mask, self.command_values
-        if rows is not None:
-            mask, values = mask[rows], values[rows]
-        return (actions[None, :] & mask[:, None]) == values[:, None]
+    def accordance(self, rows: np.ndarray, actions: np.ndarray = ACTIONS) -> np.ndarray:
+        """shape (len(rows), len(actions)): the command of the rule at ``rows[k]`` is part of
+        action a (up masks)."""
+        mask, values = self.command_mask[rows, None], self.command_values[rows, None]
+        return (actions[None, :] & mask) == values
 
     def blended_error(
         self, params: PartialRuleParams, rows: np.ndarray | None = None
@@ -322,7 +318,7 @@ def ranked(rules: RuleSet, situation: int, params: PartialRuleParams, depth: int
     if params.command_winners:
         rows = rows[(rules.command_mask[rows] != 0) | (rows == 0)]
     rows = rows[np.lexsort((rows, rules.blended_error(params, rows)))]
-    ok = rules.accordance(rows=rows)
+    ok = rules.accordance(rows)
     actions = np.arange(len(ACTIONS))
     pessimism = params.pessimism if params.pessimism > 1 and consolidating(rules, params) else 0
     out = np.zeros((max(depth, pessimism), len(ACTIONS)), dtype=np.int64)
@@ -440,7 +436,7 @@ class PartialRuleLearner:
         target = part + self.returns.discount * float(np.max(self.values(next_situation)))
         self.target = target
         rows = np.flatnonzero(r.active(situation))
-        rows = rows[r.accordance(ACTIONS[[action]], rows)[:, 0]]
+        rows = rows[r.accordance(rows, ACTIONS[[action]])[:, 0]]
         eps = r.blended_error(p, rows)
         # the prediction: the executed action's winner, the most relevant of these rows that can
         # win (with command_winners, not a rule with an empty command but the empty rule)
