@@ -124,7 +124,7 @@ def test_a_fall_of_the_mujoco_body_turns_the_drivers_status_warn(graph):
     data, roll = hardware.body.data, math.radians(60)
     data.qpos[2] += 0.04
     data.qpos[3:7] = (math.cos(roll / 2), math.sin(roll / 2), 0.0, 0.0)
-    hardware._run(0.5, lambda tau: hardware.targets)
+    hardware._move(0.5, hardware.targets)
     graph.spin_until(lambda: robot_status().level == DiagnosticStatus.WARN)
     assert "1 falls" in robot_status().message
     assert {kv.key: kv.value for kv in robot_status().values}["falls"] == "1"

@@ -48,6 +48,11 @@ def convex_hull(points: list[list[float]]) -> list[tuple[float, float]]:
     return chains[0] + chains[1]
 
 
+def _legs(bad: np.ndarray) -> list[int]:
+    """The legs (1 to 6) of ``bad``, shape (..., 6), true in any pose."""
+    return [int(leg) + 1 for leg in np.flatnonzero(bad.reshape(-1, 6).any(axis=0))]
+
+
 def floor_with_holes(spec: mujoco.MjSpec, terrain: Terrain) -> mujoco.MjModel:
     """The model of ``spec`` with its ``floor`` made of the terrain's cells (the kinematic sim's
     map, ``freegait_sim.terrain``) and ground at z = 0 around the map (four boxes), as the
@@ -131,27 +136,26 @@ class Body:
         self._foot_leg = {int(g): leg for leg, g in enumerate(self.feet_geoms)}
 
     def inverse_kinematics(self, feet: np.ndarray) -> np.ndarray:
-        """shape (6, 3): the joint angles that put each foot at ``feet`` (body frame), the knee
-        above the line from the femur joint to the foot. ValueError for a foot out of reach or
-        beyond a joint's range."""
+        """shape (..., 6, 3): the joint angles that put each foot at ``feet`` (shape (..., 6, 3),
+        body frame; the leading axes are poses, e.g. a motion's control steps, solved in one
+        call), the knee above the line from the femur joint to the foot. ValueError for a foot out
+        of reach or beyond a joint's range in any of the poses."""
         rel = np.asarray(feet, dtype=np.float64) - self.hips
-        coxa = np.arctan2(rel[:, 1], rel[:, 0]) - self.mount_yaw
+        x, y, z = rel[..., 0], rel[..., 1], rel[..., 2]
+        coxa = np.arctan2(y, x) - self.mount_yaw
         coxa = (coxa + np.pi) % (2.0 * np.pi) - np.pi
-        reach = np.hypot(rel[:, 0], rel[:, 1]) - self.coxa  # along the leg, from the femur joint
-        down = -rel[:, 2]
+        reach = np.hypot(x, y) - self.coxa  # along the leg, from the femur joint
+        down = -z
         a, b = self.femur, self.tibia
         cos_knee = (reach**2 + down**2 - a * a - b * b) / (2.0 * a * b)
         if np.any(np.abs(cos_knee) > 1.0):
-            far = np.flatnonzero(np.abs(cos_knee) > 1.0)
-            raise ValueError(f"feet out of reach: legs {[int(leg) + 1 for leg in far]}")
+            raise ValueError(f"feet out of reach: legs {_legs(np.abs(cos_knee) > 1.0)}")
         knee = np.arccos(cos_knee)
         femur = np.arctan2(down, reach) - np.arctan2(b * np.sin(knee), a + b * np.cos(knee))
-        angles = np.empty((len(rel), 3))  # cheaper than np.stack at every control step
-        angles[:, 0], angles[:, 1], angles[:, 2] = coxa, femur, knee
+        angles = np.stack([coxa, femur, knee], axis=-1)
         outside = (angles < self.low) | (angles > self.high)
         if outside.any():
-            legs = sorted({int(leg) + 1 for leg in np.flatnonzero(outside.any(axis=1))})
-            raise ValueError(f"joint range exceeded: legs {legs}")
+            raise ValueError(f"joint range exceeded: legs {_legs(outside.any(axis=-1))}")
         return angles
 
     def stand(self, feet: np.ndarray, height: float = STAND_HEIGHT) -> None:

@@ -122,11 +122,13 @@ class Safety:
         }
 
 
-def smooth(tau: float) -> float:
+def smooth(tau: np.ndarray) -> np.ndarray:
     """The minimum-jerk profile from 0 at ``tau`` = 0 to 1 at 1 (zero speed and acceleration at
-    both ends)."""
-    tau = min(max(tau, 0.0), 1.0)
-    return tau**3 * (10.0 - 15.0 * tau + 6.0 * tau * tau)
+    both ends), elementwise."""
+    tau = np.clip(tau, 0.0, 1.0)
+    # float_power is C's pow, as a float's ** is: numpy's ** 3 rounds differently in the last
+    # bit, which would change the body's runs from those docs/hardware.md's tables measured
+    return np.float_power(tau, 3) * (10.0 - 15.0 * tau + 6.0 * tau * tau)
 
 
 class MujocoHardware(Hardware):
@@ -156,7 +158,7 @@ class MujocoHardware(Hardware):
         self.targets = self._planned()
         self.body.stand(self.targets)
         self._plant()
-        self._run(SETTLE, lambda tau: self.targets)
+        self._move(SETTLE, self.targets)
         self.safety = Safety()  # the figures of the commanded slices, not of the settling
         self._start = self._pose()
         self._heading = 0.0
@@ -186,14 +188,25 @@ class MujocoHardware(Hardware):
         z = np.where(state.lifted, self.floor + self.params.step_height, self.floor)
         return np.column_stack([state.feet, z])
 
-    def _run(self, seconds: float, path: Callable[[float], np.ndarray]) -> None:
-        """Simulate ``seconds``, the feet's targets following ``path(tau)``, tau from 0 to 1, set
-        every ``control_period``; measure the safety figures at the same rate."""
+    def _move(self, seconds: float, end: np.ndarray, swing: np.ndarray | None = None) -> None:
+        """Simulate ``seconds``, the feet's targets going from ``targets`` to ``end`` on the
+        minimum-jerk profile, the ``swing`` feet (shape (6,), bool) lifted ``step_height`` in the
+        first quarter and held there; new joint targets every ``control_period``, the safety
+        figures measured at the same rate. The motion's inverse kinematics is solved for all its
+        control steps in one numpy call, before the body moves: a target out of reach refuses
+        the motion (ValueError) before it starts."""
         model, data = self.body.model, self.body.data
         per_control = max(1, round(self.params.control_period / model.opt.timestep))
         controls = max(1, round(seconds / (per_control * model.opt.timestep)))
-        for k in range(1, controls + 1):
-            data.ctrl[:] = self.body.inverse_kinematics(path(k / controls)).ravel()
+        tau = (np.arange(1, controls + 1) / controls)[:, None]
+        start = self.targets
+        path = start + smooth(tau[:, :, None]) * (end - start)
+        if swing is not None:
+            path[:, swing, 2] = self.floor + self.params.step_height * smooth(4.0 * tau)
+        angles = self.body.inverse_kinematics(path).reshape(controls, -1)
+        self.targets = end
+        for ctrl in angles:
+            data.ctrl[:] = ctrl
             mujoco.mj_step(model, data, per_control)
             contact = self.body.contact_forces() > self.params.contact_force
             self._loaded_at[contact] = data.time
@@ -235,15 +248,14 @@ class MujocoHardware(Hardware):
         stuck = self.plan.land(legs)
         landing = np.zeros(6, dtype=bool)
         landing[[leg - 1 for leg in legs if leg not in stuck]] = True
-        start, end = self.targets.copy(), self.targets.copy()
+        end = self.targets.copy()
         end[landing] = self._planned()[landing]
-        self._run(self.params.landing_duration, lambda tau: start + smooth(tau) * (end - start))
-        self.targets = end
+        self._move(self.params.landing_duration, end)
         waited = 0.0
         while waited < LAND_TIMEOUT and np.any(
             self.body.contact_forces()[landing] <= self.params.contact_force
         ):
-            self._run(self.params.control_period, lambda tau: end)
+            self._move(self.params.control_period, end)
             waited += self.params.control_period
 
     def lift(self, legs: list[int]) -> None:
@@ -256,16 +268,7 @@ class MujocoHardware(Hardware):
         self.planned = float(advance)  # the kinematic model's advance for the same command
         swing = np.zeros(6, dtype=bool)
         swing[[leg - 1 for leg in legs]] = True
-        start, end = self.targets.copy(), self._planned()
-        height = self.params.step_height
-
-        def path(tau: float) -> np.ndarray:
-            targets = start + smooth(tau) * (end - start)
-            targets[swing, 2] = self.floor + height * smooth(4.0 * tau)  # up in the first quarter
-            return targets
-
-        self._run(self.params.slice_duration, path)
-        self.targets = end
+        self._move(self.params.slice_duration, self._planned(), swing)
 
     def advance(self) -> Motion:
         """The body's measured motion since ``lift``: its advance along the heading; the plan's

@@ -54,6 +54,21 @@ def test_inverse_kinematics_reaches_every_point_of_every_workspace_exactly(body)
         assert np.abs(body.feet() - feet).max() < 1e-9
 
 
+def test_inverse_kinematics_of_many_poses_at_once_is_each_pose_s(body):
+    rng = np.random.default_rng(1)
+    workspaces = PARAMS.workspaces()
+    poses = np.stack([on_floor(body, NOMINAL + workspaces.sample(rng)) for _ in range(20)])
+    poses[:, :, 2] += rng.uniform(0.0, 0.015, (20, 6))  # feet lifted by up to a step's height
+    at_once = body.inverse_kinematics(poses.reshape(4, 5, 6, 3))
+    assert at_once.shape == (4, 5, 6, 3)
+    one_by_one = np.stack([body.inverse_kinematics(pose) for pose in poses])
+    assert np.array_equal(at_once.reshape(20, 6, 3), one_by_one)
+    # one pose out of reach refuses them all, naming its leg
+    poses[13, 4, :2] = body.hips[4, :2] + [0.0, -0.2]
+    with pytest.raises(ValueError, match=r"out of reach: legs \[5\]"):
+        body.inverse_kinematics(poses)
+
+
 def test_a_foot_out_of_reach_is_refused(body):
     feet = on_floor(body, NOMINAL)
     feet[2, :2] = body.hips[2, :2] + [0.0, 0.2]  # 0.2 m from the middle left hip

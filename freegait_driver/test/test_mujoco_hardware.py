@@ -99,6 +99,18 @@ def test_a_slice_too_fast_for_the_body_tips_it_and_the_driver_stops():
     assert hardware.plan.observe().slice < 60  # it stopped before the end
 
 
+def test_a_motion_with_a_target_out_of_reach_is_refused_before_the_body_moves():
+    hardware = MujocoHardware(MujocoHardwareParams())
+    data = hardware.body.data
+    time, qpos, targets = data.time, data.qpos.copy(), hardware.targets.copy()
+    end = targets.copy()
+    end[0, :2] += [0.3, 0.0]  # the front left foot 0.3 m forward: out of reach
+    with pytest.raises(ValueError, match=r"out of reach: legs \[1\]"):
+        hardware._move(1.0, end)
+    assert data.time == time and np.array_equal(data.qpos, qpos)
+    assert np.array_equal(hardware.targets, targets)
+
+
 def test_a_fall_is_counted_and_emergency_stop_holds_the_joints():
     hardware = MujocoHardware(MujocoHardwareParams())
     assert hardware.safety.falls == 0
@@ -106,10 +118,10 @@ def test_a_fall_is_counted_and_emergency_stop_holds_the_joints():
     data, roll = hardware.body.data, math.radians(60)
     data.qpos[2] += 0.04
     data.qpos[3:7] = (math.cos(roll / 2), math.sin(roll / 2), 0.0, 0.0)
-    hardware._run(0.5, lambda tau: hardware.targets)
+    hardware._move(0.5, hardware.targets)
     assert hardware.body.tilt() > hardware.params.fall_tilt
     assert hardware.safety.falls == 1 and hardware.status()["falls"] == 1
-    hardware._run(0.2, lambda tau: hardware.targets)  # still down: the same fall
+    hardware._move(0.2, hardware.targets)  # still down: the same fall
     assert hardware.safety.falls == 1
     hardware.emergency_stop()
     before = hardware.body.data.qpos[hardware.body.qpos].copy()
