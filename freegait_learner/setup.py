@@ -33,6 +33,7 @@ setup(
             "baselines = freegait_learner.baselines:main",
             "physics = freegait_learner.physics:main",
             "body_picture = freegait_learner.body_picture:main",
+            "policy_search = freegait_learner.policy_search:main",
         ],
         # the gait node's `learned` strategy (freegait_gait finds it without depending on us)
         "freegait_gait.strategies": ["learned = freegait_learner.learned:Learned"],

@@ -384,3 +384,55 @@ def test_gaits_acting_on_held_rules_act_on_the_rules_of_the_last_multiple():
     assert seen == [0] * 5 + [5] * 5 + [10] * 2
     lines = table({(4, 8): [(1200, 0.031), (None, 0.029), (900, 0.030)]}, 0.025)
     assert lines[2] == "| 4 | 8 | 1200 | 1200, never, 900 | 30.00 |"
+
+
+def test_the_policy_search_walks_the_tripod_changed_in_one_situation_and_keeps_clear_gains():
+    from freegait_learner.diagnose import FeatureTripod, feature_tripod
+    from freegait_learner.partial_rules import situation
+    from freegait_learner.policy_search import TablePolicy, best_change, words
+
+    params = SCENARIOS["headings"]
+    unchanged = TablePolicy({})
+    walked, tripod = run(unchanged, params, 0, 300), run(FeatureTripod(), params, 0, 300)
+    assert np.array_equal(walked.up, tripod.up)
+    assert np.array_equal(walked.advance, tripod.advance)
+    assert sum(unchanged.visits.values()) == 300
+    # legs 1, 4, 5 up, each nearer its rear border than its clockwise neighbour (2, 6, 3)
+    legs_145 = 0b001111000011
+    assert words(legs_145) == "up 1,4,5; nearer: 1<2 4<6 5<3"
+    stand = int(np.flatnonzero(ACTIONS == 0)[0])
+    policy = TablePolicy({legs_145: stand})
+    rng = np.random.default_rng(0)
+    for _ in range(3000):
+        lifted, margin = rng.random(6) < 0.5, rng.uniform(0.0, 0.05, 6)
+        s = situation("paper", lifted, margin)
+        up = policy.decide(0, lifted, margin).up
+        assert up == [bool(ACTIONS[stand if s == legs_145 else feature_tripod(s)] >> leg & 1)
+                      for leg in range(6)]  # fmt: skip
+    assert policy.visits[legs_145] > 0
+    # a change is kept when its mean gain exceeds twice its standard error
+    clear, noisy = [0.3, 0.4, 0.5, 0.4], [1.0, -0.8, 0.9, -0.7]
+    assert best_change(np.array([noisy, clear])) == 1
+    assert best_change(np.array([noisy, [-0.1, 0.0, 0.1, -0.2]])) is None
+
+
+def test_the_policy_search_forks_the_robot_where_a_change_acts_and_follows_it():
+    from freegait_learner.diagnose import feature_tripod
+    from freegait_learner.policy_search import FORK_SLICES, Forks
+    from freegait_sim.hexapod import Hexapod
+
+    params, legs_145 = SCENARIOS["headings"], 0b001111000011
+    stand = int(np.flatnonzero(ACTIONS == 0)[0])
+    for action in (feature_tripod(legs_145), stand):
+        robot = Hexapod(params)
+        forks = Forks({}, legs_145, action, robot)
+        walked = run(forks, params, 100, 1500, hexapod=robot)
+        # the forks leave the robot's own walk as the tripod's
+        assert np.array_equal(walked.advance, run("tripod", params, 100, 1500).advance)
+        differences = np.array(forks.differences)
+        assert differences.shape == (forks.visits[legs_145], FORK_SLICES)
+        if action == stand:  # standing a slice instead of stepping 2, 3, 6 changes what follows
+            assert np.abs(differences).sum(axis=1).min() > 0.0
+        else:  # the same action in both forks: the same walk
+            assert np.all(differences == 0.0)
+    assert len(differences) > 10
