@@ -12,8 +12,9 @@ search's robots where the present policy meets the changed situation, the robot 
 (``Hexapod.copy``: no heading change in a fork) and walks ``FORK_SLICES`` slices with the change,
 then the present policy, against a fork that acts as before: the mean difference in advance,
 slice by slice after the change, and what it is worth to a learner whose target discounts by γ
-(the sum of the differences weighted γ^k). The policy found is then walked on
-``--check-seeds`` other robots against the tripod (robots the search never saw).
+(the sum of the differences weighted γ^k); and, given ``--rules`` (a rule file), the values
+those rules give the change's action and the one it replaces there. The policy found is then
+walked on ``--check-seeds`` other robots against the tripod (robots the search never saw).
 
 It is not a learner: it walks the same robots again and again. It measures what a learner of
 the 12 features could reach, and where.
@@ -30,10 +31,20 @@ from concurrent.futures import ProcessPoolExecutor
 import numpy as np
 
 from freegait_gait.strategies import Decision
+from freegait_learner import rulefile
 from freegait_learner.diagnose import feature_tripod
 from freegait_learner.experiment import run, scenario_params
 from freegait_learner.learned import decision
-from freegait_learner.partial_rules import ACTIONS, CIRCUIT, lifted_mask, situation
+from freegait_learner.partial_rules import (
+    ACTIONS,
+    CIRCUIT,
+    PartialRuleParams,
+    RuleSet,
+    evaluate,
+    lifted_mask,
+    situation,
+    winners,
+)
 from freegait_sim.hexapod import Hexapod
 
 SCENARIO = "headings"
@@ -132,7 +143,7 @@ def best_change(gains: np.ndarray) -> int | None:
     return best if mean[best] > 2.0 * se else None
 
 
-def search(args, pool: ProcessPoolExecutor) -> dict[int, int]:
+def search(args, pool: ProcessPoolExecutor, rules: RuleSet | None) -> dict[int, int]:
     seeds = range(args.first_seed, args.first_seed + args.seeds)
     changes: dict[int, int] = {}
     for round_ in range(1, args.rounds + 1):
@@ -175,6 +186,7 @@ def search(args, pool: ProcessPoolExecutor) -> dict[int, int]:
         s, a, _ = candidates[best]
         jobs = [(changes, s, a, seed, args.slices) for seed in seeds]
         differences = np.array([d for ds in pool.map(forked, jobs) for d in ds]) * 1000.0
+        was = changes.get(s, feature_tripod(s))
         changes[s] = a
         print(f"kept: {words(s)}: lift {legs(a)}")
         mean = differences.mean(axis=0)
@@ -186,6 +198,14 @@ def search(args, pool: ProcessPoolExecutor) -> dict[int, int]:
             f"{differences.sum(axis=1).std(ddof=1):.1f}), positive at "
             f"{100 * np.mean(differences.sum(axis=1) > 0):.0f} % of them; weighted γ^k: {worth}"
         )
+        if rules is not None:
+            params = PartialRuleParams()
+            q = rules.q[winners(rules, s, params)] * 1000.0
+            prefer = evaluate(rules, s, params, None, explore=False).action  # ties broken
+            print(
+                f"  the rules of {args.rules} value lifting {legs(a)} there at {q[a]:.3f} mm, "
+                f"lifting {legs(was)} at {q[was]:.3f}; they lift {legs(prefer)}"
+            )
     return changes
 
 
@@ -215,9 +235,18 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--check-first-seed", type=int, default=300)
     parser.add_argument("--check-slices", type=int, default=5000)
     parser.add_argument("--jobs", type=int, default=2, help="processes")
+    parser.add_argument(
+        "--rules", help="a rule file of the paper's features: its values of each kept change"
+    )
     args = parser.parse_args(argv)
+    try:
+        rules = None if args.rules is None else rulefile.load(args.rules)
+    except rulefile.RuleFileError as exc:
+        parser.error(str(exc))
+    if rules is not None and rules.features != "paper":
+        parser.error(f"{args.rules}: rules of the {rules.features!r} features, not the paper's")
     with ProcessPoolExecutor(args.jobs) as pool:
-        changes = search(args, pool)
+        changes = search(args, pool, rules)
         check(args, changes, pool)
     return 0
 
