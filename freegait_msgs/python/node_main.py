@@ -14,11 +14,7 @@ from rcl_interfaces.msg import ParameterDescriptor
 from rclpy.event_handler import PublisherEventCallbacks
 from rclpy.executors import ExternalShutdownException
 from rclpy.node import Node
-from rclpy.signals import (
-    SignalHandlerOptions,
-    get_current_signal_handlers_options,
-    uninstall_signal_handlers,
-)
+from rclpy.signals import SignalHandlerOptions, get_current_signal_handlers_options
 
 from freegait_msgs.startup import StopSignals
 
@@ -157,12 +153,6 @@ def run_node(
         try:
             rclpy.spin(node)
         finally:
-            # rclpy acts on a signal on a thread of its own (it triggers the executors' guard
-            # conditions): a second signal while the node's entities are destroyed raced that,
-            # and the process aborted in destroy_node (about 1 in 400 of test_robustness's double
-            # stop signals, under load). Uninstalling rclpy's handlers joins its thread and
-            # leaves any further signal to ours, which only records it.
-            uninstall_signal_handlers()
             node.destroy_node()
             rclpy.try_shutdown()
     return 0
