@@ -187,7 +187,7 @@ class AgainstTripod:
             self.partial.append(bool((ACTIONS[action] & ~ACTIONS[tripod]) == 0))
             self.preferred_by.append(float(values[action] - values[tripod]))
             tried = [
-                fork_advance(self.hexapod, up_list(ACTIONS[a]), self.gait, FORK_SLICES - 1)
+                sum(fork_advance(self.hexapod, up_list(ACTIONS[a]), self.gait, FORK_SLICES - 1))
                 for a in (tripod, action)
             ]
             self.cost.append(tried[0] - tried[1])

@@ -101,8 +101,9 @@ class Lookahead:
         self.rollout = STRATEGIES[rollout]()
 
     def decide(self, slice_: int, lifted, rear_margin) -> Decision:
+        rollout = self.rollout
         totals = [
-            fork_advance(self.hexapod, up_list(mask), copy.deepcopy(self.rollout), self.horizon)
+            sum(fork_advance(self.hexapod, up_list(mask), copy.deepcopy(rollout), self.horizon))
             for mask in ACTIONS
         ]
         up = up_list(ACTIONS[int(np.argmax(totals))])
@@ -126,17 +127,19 @@ def make_robot(kind: str, params: HexapodParams, **body) -> Hexapod | MujocoRobo
     raise ValueError(f"robot must be one of {ROBOTS}, not {kind!r}")
 
 
-def fork_advance(hexapod: Hexapod, up: list[bool], strategy, slices: int) -> float:
-    """Advance [m] of a copy of ``hexapod`` (``Hexapod.copy``: no heading changes) that executes
-    ``up``, then ``strategy`` for ``slices`` more slices; the robot itself does not move."""
+def fork_advance(hexapod: Hexapod, up: list[bool], strategy, slices: int) -> list[float]:
+    """The advance [m] of each slice of a copy of ``hexapod`` (``Hexapod.copy``: no heading
+    changes) that executes ``up``, then ``strategy`` for ``slices`` more slices; the robot itself
+    does not move."""
     model = hexapod.copy()
-    state, total, *_ = model.step(up)
+    state, reward, *_ = model.step(up)
+    advance = [reward]
     for _ in range(slices):
         state, reward, *_ = model.step(
             strategy.decide(state.slice, state.lifted, state.rear_margin).up
         )
-        total += reward
-    return total
+        advance.append(reward)
+    return advance
 
 
 FULL_STATE = {"lookahead": Lookahead}

@@ -23,7 +23,7 @@ from freegait_gait.rules import relations
 from freegait_learner.returns import Returns
 from freegait_msgs.checks import FEATURE_BITS
 from freegait_msgs.params import param
-from freegait_msgs.robot import CIRCUIT, STABLE_UP_MASKS
+from freegait_msgs.robot import CIRCUIT, STABLE_UP_MASKS, clockwise_neighbour
 
 ACTIONS = np.array(STABLE_UP_MASKS, dtype=np.int64)
 """The 18 valid actions as 6-bit up masks."""
@@ -540,7 +540,7 @@ def describe(rules: RuleSet, row: int) -> str:
             elif kind == 0:
                 parts.append(f"leg {leg} {'up' if value else 'down'}")
             else:
-                cw = CIRCUIT[(CIRCUIT.index(leg) + 1) % 6]
+                cw = clockwise_neighbour(leg)
                 parts.append(f"leg {leg} {'nearer' if value else 'not nearer'} than {cw}")
     cmd = [
         f"leg {leg + 1} {'up' if rules.command_values[row] >> leg & 1 else 'down'}"

@@ -33,11 +33,10 @@ import numpy as np
 from freegait_gait.strategies import Decision
 from freegait_learner import rulefile
 from freegait_learner.diagnose import feature_tripod
-from freegait_learner.experiment import run, scenario_params
+from freegait_learner.experiment import fork_advance, run, scenario_params
 from freegait_learner.learned import decision
 from freegait_learner.partial_rules import (
     ACTIONS,
-    CIRCUIT,
     PartialRuleParams,
     RuleSet,
     evaluate,
@@ -45,6 +44,7 @@ from freegait_learner.partial_rules import (
     situation,
     winners,
 )
+from freegait_msgs.robot import clockwise_neighbour
 from freegait_sim.hexapod import Hexapod
 
 SCENARIO = "headings"
@@ -99,14 +99,8 @@ class Forks(TablePolicy):
         return own
 
     def _fork(self, first: Decision) -> np.ndarray:
-        model, follow = self.hexapod.copy(), TablePolicy(self.changes)
-        state, reward, *_ = model.step(first.up)
-        advance = [reward]
-        for _ in range(FORK_SLICES - 1):
-            up = follow.decide(state.slice, state.lifted, state.rear_margin).up
-            state, reward, *_ = model.step(up)
-            advance.append(reward)
-        return np.array(advance)
+        follow = TablePolicy(self.changes)
+        return np.array(fork_advance(self.hexapod, first.up, follow, FORK_SLICES - 1))
 
 
 def forked(job: tuple[dict[int, int], int, int, int, int]) -> list[np.ndarray]:
@@ -122,9 +116,7 @@ def words(s: int) -> str:
     """A situation of the 12 features in words."""
     up = [leg + 1 for leg in range(6) if s >> (2 * leg) & 1]
     nearer = [
-        f"{leg + 1}<{CIRCUIT[(CIRCUIT.index(leg + 1) + 1) % 6]}"
-        for leg in range(6)
-        if s >> (2 * leg + 1) & 1
+        f"{leg + 1}<{clockwise_neighbour(leg + 1)}" for leg in range(6) if s >> (2 * leg + 1) & 1
     ]
     return f"up {','.join(map(str, up)) or '-'}; nearer: {' '.join(nearer) or '-'}"
 
