@@ -2,7 +2,10 @@
 
 from __future__ import annotations
 
+import fcntl
+import os
 import signal
+import subprocess
 import sys
 import time
 from pathlib import Path
@@ -13,7 +16,7 @@ from rclpy.node import Node
 
 from freegait_msgs.contract import REWARD, STREAM_QOS
 from freegait_msgs.msg import Reward
-from freegait_msgs.node_main import stop_on_signal
+from freegait_msgs.node_main import TEARDOWN_LOCK, stop_on_signal
 
 
 def test_a_signal_during_a_message_take_is_a_quiet_stop(graph, monkeypatch):
@@ -191,3 +194,59 @@ def test_a_node_stopped_while_it_starts_exits_quietly(domain_id, package, execut
         proc.kill()
     assert proc.returncode == 0, out
     assert "Traceback" not in out and "up:" not in out, out
+
+
+TEARDOWN_CHILD = (
+    "import sys, rclpy\n"
+    "from rclpy.node import Node\n"
+    "from freegait_msgs import node_main\n"
+    "node_main.TEARDOWN_WAIT = float(sys.argv[1])\n"
+    "rclpy.init()\n"
+    "node = Node('teardown_child')\n"
+    "print('ready', flush=True)\n"
+    "node_main.teardown(node)\n"
+    "print('done', rclpy.ok(), flush=True)\n"
+)
+
+
+def _teardown_child(domain: int, wait: float) -> subprocess.Popen:
+    """A process with a node that, once it has printed ``ready``, tears it down
+    (``node_main.teardown``, waiting at most ``wait`` for the lock) and prints ``done``."""
+    proc = subprocess.Popen(
+        [sys.executable, "-c", TEARDOWN_CHILD, str(wait)],
+        env=os.environ | {"ROS_DOMAIN_ID": str(domain)},
+        stdout=subprocess.PIPE,
+        stderr=subprocess.STDOUT,
+        text=True,
+    )
+    assert proc.stdout.readline() == "ready\n"
+    return proc
+
+
+def test_a_teardown_waits_for_another_process_s_to_end(domain_id):
+    # Fast DDS can deadlock when two processes delete their participants at the same moment:
+    # the teardowns of a graph's processes take turns on a lock.
+    with open(TEARDOWN_LOCK, "a") as lock:
+        fcntl.flock(lock, fcntl.LOCK_EX)  # another process is tearing down
+        proc = _teardown_child(domain_id, 60.0)
+        try:
+            with pytest.raises(subprocess.TimeoutExpired):
+                proc.wait(timeout=1.0)
+        except BaseException:
+            proc.kill()
+            raise
+    out, _ = proc.communicate(timeout=30)  # the other one is done: now it tears down
+    assert proc.returncode == 0 and out == "done False\n", out
+
+
+def test_a_teardown_goes_ahead_after_a_while_when_the_lock_stays_held(domain_id):
+    # the lock's holder hangs (the deadlock it guards against, elsewhere): after TEARDOWN_WAIT a
+    # process tears down without it, and ends
+    with open(TEARDOWN_LOCK, "a") as lock:
+        fcntl.flock(lock, fcntl.LOCK_EX)
+        proc = _teardown_child(domain_id, 0.2)
+        try:
+            out, _ = proc.communicate(timeout=30)
+        finally:
+            proc.kill()
+    assert proc.returncode == 0 and out == "done False\n", out

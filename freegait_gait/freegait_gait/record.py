@@ -29,7 +29,7 @@ from tf2_msgs.msg import TFMessage
 
 from freegait_msgs import contract
 from freegait_msgs.msg import Experience, GaitState, LegStates, Reward, RuleSet, StepCommand
-from freegait_msgs.node_main import stop_on_signal
+from freegait_msgs.node_main import stop_on_signal, teardown
 
 TOPICS = {
     contract.CMD_VEL: (Twist, contract.COMMAND_QOS),
@@ -119,8 +119,7 @@ def main(argv: list[str] | None = None) -> int:
                 rclpy.spin_once(node, timeout_sec=0.1)
         finally:
             writer.close()  # first: the bag is complete even if the DDS teardown were to hang
-            node.destroy_node()
-            rclpy.try_shutdown()
+            teardown(node)
     print(f"record: wrote {args.output}")
     return 0
 

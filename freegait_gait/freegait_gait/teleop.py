@@ -30,7 +30,7 @@ from geometry_msgs.msg import Twist
 from rclpy.node import Node
 
 from freegait_msgs.contract import CMD_VEL, COMMAND_QOS
-from freegait_msgs.node_main import stop_on_signal
+from freegait_msgs.node_main import stop_on_signal, teardown
 
 
 def twist(heading_deg: float | None, speed: float, yaw_rate: float = 0.0) -> Twist:
@@ -110,8 +110,7 @@ def main(argv: list[str] | None = None) -> int:
                 return 0
             return _keyboard(pub, args.speed, args.step, args.turn_rate)
         finally:
-            node.destroy_node()
-            rclpy.try_shutdown()
+            teardown(node)
     return 0
 
 

@@ -1,10 +1,13 @@
-"""What every freegait node shares: its ``main()`` (Jazzy: no ``with rclpy.init()``) and the
-declaration of a parameter dataclass."""
+"""What every freegait node shares: its ``main()`` (Jazzy: no ``with rclpy.init()``), its
+teardown, and the declaration of a parameter dataclass."""
 
 from __future__ import annotations
 
 import contextlib
 import dataclasses
+import fcntl
+import os
+import tempfile
 import time
 from collections.abc import Callable, Iterator
 
@@ -122,6 +125,38 @@ def _shut_down_by_signal() -> bool:
     return get_current_signal_handlers_options() != SignalHandlerOptions.NO and not rclpy.ok()
 
 
+TEARDOWN_LOCK = os.path.join(tempfile.gettempdir(), f"freegait-teardown-{os.getuid()}.lock")
+"""The file whose lock the ROS teardowns of this user's processes take turns on (``teardown``)."""
+TEARDOWN_WAIT = 10.0
+"""Longest a process waits for another one's ROS teardown before it does its own [s]."""
+
+
+def teardown(node: Node) -> None:
+    """Destroy ``node`` and shut the default context down, one process of this user at a time.
+
+    Fast DDS (2.14) can deadlock deleting a participant while another process's participant is
+    being deleted at the same moment (a node stuck in ``destroy_node`` until SIGKILL; about once
+    in a hundred double Ctrl-Cs under load, in ``tests/test_robustness.py``). A terminal's Ctrl-C
+    stops every node of a graph at once, so their teardowns take turns on an exclusive lock
+    (``flock``, released when its holder ends, even killed): waiting for one costs milliseconds.
+    After ``TEARDOWN_WAIT`` a process goes ahead without it; where no lock can be had (the file
+    cannot be opened) it goes ahead at once."""
+    with contextlib.ExitStack() as stack:
+        with contextlib.suppress(OSError):
+            lock = stack.enter_context(open(TEARDOWN_LOCK, "a"))
+            deadline = time.monotonic() + TEARDOWN_WAIT
+            while True:
+                try:
+                    fcntl.flock(lock, fcntl.LOCK_EX | fcntl.LOCK_NB)
+                    break
+                except BlockingIOError:
+                    if time.monotonic() > deadline:
+                        break
+                    time.sleep(0.005)
+        node.destroy_node()
+        rclpy.try_shutdown()
+
+
 def run_node(
     factory: Callable[[], Node],
     name: str,
@@ -153,6 +188,5 @@ def run_node(
         try:
             rclpy.spin(node)
         finally:
-            node.destroy_node()
-            rclpy.try_shutdown()
+            teardown(node)
     return 0

@@ -26,7 +26,7 @@ from freegait_msgs.contract import (
     STREAM_QOS,
 )
 from freegait_msgs.msg import LegStates, Reward, StepCommand
-from freegait_msgs.node_main import stop_on_signal
+from freegait_msgs.node_main import stop_on_signal, teardown
 from freegait_msgs.robot import TRIPODS
 
 
@@ -112,8 +112,7 @@ def main(args: list[str] | None = None) -> int:
             while not node.done and time.monotonic() < deadline:
                 rclpy.spin_once(node, timeout_sec=0.1)
         finally:
-            node.destroy_node()
-            rclpy.try_shutdown()
+            teardown(node)
     if stopped:
         return 130
     if not node.done:
