@@ -73,12 +73,24 @@ class Graph:
         self.executor.remove_node(node)
         node.destroy_node()
 
-    def spin_until(self, predicate: Callable[[], bool], timeout: float = 10.0) -> None:
-        """Spin until ``predicate()`` holds; fail the test after ``timeout`` seconds."""
+    def spin_until(
+        self,
+        predicate: Callable[[], bool],
+        timeout: float = 10.0,
+        progress: Callable[[], int] | None = None,
+    ) -> None:
+        """Spin until ``predicate()`` holds; fail the test after ``timeout`` seconds. With
+        ``progress`` (a count that grows as the graph works, e.g. the slices rewarded), after
+        ``timeout`` seconds in which it did not grow: a graph that stalls fails, one on a slow
+        machine takes the time it needs."""
         deadline = time.monotonic() + timeout
+        count = progress() if progress else 0
         while not predicate():
+            if progress and progress() != count:
+                count, deadline = progress(), time.monotonic() + timeout
             if time.monotonic() > deadline:
-                raise AssertionError(f"condition not reached within {timeout} s")
+                stalled = f" without progress (at {count})" if progress else ""
+                raise AssertionError(f"condition not reached within {timeout} s{stalled}")
             self.executor.spin_once(timeout_sec=0.05)
 
     def close(self) -> None:

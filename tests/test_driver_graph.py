@@ -92,7 +92,8 @@ def test_the_graphs_run_on_the_mujoco_body(graph, graph_file, of):
             lambda: (
                 len(watch.rewards) >= slices and (max(learned, default=0) >= 40 or not learning)
             ),
-            timeout=120,
+            timeout=60,
+            progress=lambda: len(watch.rewards) + len(learned),
         )
     finally:
         launcher.send_signal(signal.SIGINT)

@@ -119,7 +119,8 @@ def test_a_lockstep_fleet_of_four_loses_no_slice(graph, tmp_path):
                 lags.append(max(s.lag for s in learner.streams))
                 or all(s.latest >= 300 for s in learner.streams)
             ),
-            timeout=120,
+            timeout=60,
+            progress=lambda: sum(s.latest for s in learner.streams),
         )
     finally:
         launcher.send_signal(signal.SIGINT)

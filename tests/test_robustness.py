@@ -198,7 +198,7 @@ def test_fuzzing_every_input_of_the_learning_graph_crashes_nothing(graph, tmp_pa
             at = [k for k, s in watch.states.items() if s.heading == math.atan2(0.1, 0.3)]
             return [k for k in watch.rewards if at and k >= min(at)]
 
-        graph.spin_until(lambda: len(after()) >= 300, timeout=120)
+        graph.spin_until(lambda: len(after()) >= 300, timeout=60, progress=lambda: len(after()))
         later = [watch.rewards[k] for k in sorted(after())[100:]]
         # it steps and advances (learning from scratch, its first slices are slow)
         assert not any(r.held for r in later) and sum(r.advance for r in later) > 0.2
@@ -291,7 +291,11 @@ def test_two_stop_signals_a_few_milliseconds_apart_end_every_node_quietly(graph,
         # the lockstep learning graph runs (every node is up: the learned gait waits for the
         # learner's rules of each slice), for a number of slices that differs by round
         watch = graph.add(Driver)
-        graph.spin_until(lambda: len(watch.rewards) >= 20 + 40 * round_, timeout=120)
+        graph.spin_until(
+            lambda: len(watch.rewards) >= 20 + 40 * round_,
+            timeout=60,
+            progress=lambda: len(watch.rewards),
+        )
         order = np.random.default_rng(round_).permutation(len(procs))
         for k in order:
             procs[k].send_signal(signal.SIGINT)
