@@ -110,7 +110,12 @@ def graph(domain_id):
 
 def start(package: str, executable: str, *args: str, domain: int) -> subprocess.Popen:
     """Start an installed executable, as `ros2 run` would (through ros2_ws/run)."""
-    env = os.environ | {"ROS_DOMAIN_ID": str(domain), "PYTHONUNBUFFERED": "1"}
+    # faulthandler: a process that hangs prints its threads' Python stacks on SIGABRT (ended)
+    env = os.environ | {
+        "ROS_DOMAIN_ID": str(domain),
+        "PYTHONUNBUFFERED": "1",
+        "PYTHONFAULTHANDLER": "1",
+    }
     return subprocess.Popen(
         [str(TOP / "ros2_ws" / "run"), package, executable, *args],
         env=env,
@@ -136,6 +141,17 @@ def experience(k: int, held: bool = False, margins=(0.01,) * 6) -> Experience:
     reward = Reward(slice=k, advance=0.0 if held else 0.02, held=held, executed=executed)
     return Experience(slice=k, state=LegStates(slice=k, rear_margin=list(margins)), reward=reward,
                       next_state=LegStates(slice=k + 1, rear_margin=list(margins)))  # fmt: skip
+
+
+def ended(proc: subprocess.Popen, timeout: float) -> str:
+    """Wait for a ``start``-ed process to end; its output. One still running after ``timeout``
+    is aborted (its Python stacks, from faulthandler, end the output) and fails the test."""
+    try:
+        return proc.communicate(timeout=timeout)[0]
+    except subprocess.TimeoutExpired:
+        proc.send_signal(signal.SIGABRT)
+        out = proc.communicate(timeout=30)[0]
+        raise AssertionError(f"{proc.args} still ran {timeout} s on; aborted:\n{out}") from None
 
 
 def start_graph(graph_file: Path, *params: Path, domain: int, extra=()) -> subprocess.Popen:

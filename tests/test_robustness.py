@@ -13,7 +13,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 from ament_index_python.packages import get_package_share_directory
-from conftest import CONFIG, Driver, empty_rule_updates, processes_with, start, start_graph
+from conftest import CONFIG, Driver, empty_rule_updates, ended, processes_with, start, start_graph
 from geometry_msgs.msg import Twist, Vector3
 from rclpy.node import Node
 from rclpy.parameter import Parameter
@@ -302,11 +302,11 @@ def test_two_stop_signals_a_few_milliseconds_apart_end_every_node_quietly(graph,
         time.sleep(0.002 * (round_ + 1))
         for k in order:
             procs[k].send_signal(signal.SIGINT)
-        results = [p.communicate(timeout=30) for p in procs]
+        results = [ended(p, 30) for p in procs]
     finally:
         for p in procs:
             p.kill()
-    for p, (out, _) in zip(procs, results, strict=True):
+    for p, out in zip(procs, results, strict=True):
         assert p.returncode == 0, out
         assert "Traceback" not in out and "Error" not in out, out
 
