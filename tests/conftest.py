@@ -86,8 +86,8 @@ class Graph:
         deadline = time.monotonic() + timeout
         count = progress() if progress else 0
         while not predicate():
-            if progress and progress() != count:
-                count, deadline = progress(), time.monotonic() + timeout
+            if progress and (now := progress()) != count:
+                count, deadline = now, time.monotonic() + timeout
             if time.monotonic() > deadline:
                 stalled = f" without progress (at {count})" if progress else ""
                 raise AssertionError(f"condition not reached within {timeout} s{stalled}")

@@ -141,20 +141,31 @@ def teardown(node: Node) -> None:
     (``flock``, released when its holder ends, even killed): waiting for one costs milliseconds.
     After ``TEARDOWN_WAIT`` a process goes ahead without it; where no lock can be had (the file
     cannot be opened) it goes ahead at once."""
-    with contextlib.ExitStack() as stack:
-        with contextlib.suppress(OSError):
-            lock = stack.enter_context(open(TEARDOWN_LOCK, "a"))
-            deadline = time.monotonic() + TEARDOWN_WAIT
-            while True:
-                try:
-                    fcntl.flock(lock, fcntl.LOCK_EX | fcntl.LOCK_NB)
-                    break
-                except BlockingIOError:
-                    if time.monotonic() > deadline:
-                        break
-                    time.sleep(0.005)
+    try:
+        lock = open(TEARDOWN_LOCK, "a")
+    except OSError:
+        lock = None
+    try:
+        deadline = time.monotonic() + TEARDOWN_WAIT
+        while lock and not _my_turn(lock) and time.monotonic() < deadline:
+            time.sleep(0.005)
         node.destroy_node()
         rclpy.try_shutdown()
+    finally:
+        if lock:
+            lock.close()  # releases the lock
+
+
+def _my_turn(lock) -> bool:
+    """Take the exclusive lock on the open file ``lock`` if it is free: False while another
+    process holds it, True once taken (or when it cannot be had for another reason)."""
+    try:
+        fcntl.flock(lock, fcntl.LOCK_EX | fcntl.LOCK_NB)
+    except BlockingIOError:
+        return False
+    except OSError:
+        pass
+    return True
 
 
 def run_node(
