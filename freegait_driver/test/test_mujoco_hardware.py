@@ -99,6 +99,26 @@ def test_a_slice_too_fast_for_the_body_tips_it_and_the_driver_stops():
     assert hardware.plan.observe().slice < 60  # it stopped before the end
 
 
+def test_a_tenth_of_a_second_slice_asks_a_middle_coxa_for_more_speed_than_its_servo_has():
+    # docs/hardware.md, "Slices of 1 s": the fastest a joint turns is its torque limit against
+    # its damping, and a middle leg's 40 mm stride (about the tripod's advance a slice) sweeps
+    # its coxa through 0.84 rad, at a minimum-jerk peak of 1.875 times the mean speed
+    hardware = MujocoHardware(MujocoHardwareParams())
+    model = hardware.body.model
+    top = float(model.actuator_forcerange[:, 1].min() / model.dof_damping[6:].max())
+    assert top == pytest.approx(2.5)  # rad/s
+    feet = np.column_stack([hardware.nominal, np.full(6, hardware.floor)])
+    back, front = feet.copy(), feet.copy()
+    back[:, 0] -= 0.02
+    front[:, 0] += 0.02
+    angles = hardware.body.inverse_kinematics(np.stack([back, front]))
+    sweep = float(abs(angles[1, 2, 0] - angles[0, 2, 0]))  # leg 3's coxa
+    assert sweep == pytest.approx(0.836, abs=0.001)
+    peak = {t: 1.875 * sweep / t for t in (1.0, 0.1)}
+    assert peak[1.0] < top < peak[0.1] / 6  # 1.57 rad/s at 1 s slices, 15.7 at 0.1 s
+    assert 1.875 * sweep / top == pytest.approx(0.63, abs=0.01)  # the shortest slice it keeps up
+
+
 def test_a_motion_with_a_target_out_of_reach_is_refused_before_the_body_moves():
     hardware = MujocoHardware(MujocoHardwareParams())
     data = hardware.body.data
