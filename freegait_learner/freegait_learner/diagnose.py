@@ -24,7 +24,8 @@ quarter of the run (mean ± sd over seeds):
   learner's own target's recursion over the rewards that followed, ``Returns.of_run``); what each
   departure costs, by forking the robot (``Hexapod.copy``: no heading change in the fork) and
   walking the departure, then the greedy gait, against the tripod's action, then the same gait,
-  for ``FORK_SLICES``; and online, how often the learner's greedy action is not the tripod's.
+  for ``FORK_SLICES``; where the departures concentrate (``most_common_departure``); and
+  online, how often the learner's greedy action is not the tripod's.
 
 ``--greedy-from`` and ``--tripod-until`` change who acts in the learning run: greedily on the
 rules from that slice on (no exploration; it still learns), or the tripod of the features until
@@ -59,6 +60,7 @@ from freegait_learner.partial_rules import (
     PartialRuleLearner,
     confidence,
     lifted_mask,
+    ranked,
     situation,
     up_list,
     winners,
@@ -91,6 +93,8 @@ class Watch:
     def acted(self, k, learner, state, situation, action, reward, info) -> None:
         values = learner.values(situation)
         self._set("advance", k, reward)
+        self._set("situation", k, situation)
+        self._set("action", k, action)
         self._set("exploring", k, values[action] < values.max() - 1e-12)
         self._set("blocked", k, info["blocked"])
         self._set("lost", k, info["unblocked_advance"] - info["advance"])
@@ -164,10 +168,10 @@ heading changes of the scenario (a fork has none)."""
 class AgainstTripod:
     """A learner's greedy gait (``learned.Greedy``) on ``hexapod`` that records, at each slice
     where its action is not ``feature_tripod``'s, whether it lifts a part of the tripod's legs,
-    how much more the learner values it (its value minus the tripod action's [m]) and what it
-    costs: the advance of a fork of the robot that takes the tripod's action, then the greedy
-    gait, minus that of one that takes the departure, then the same gait, over ``FORK_SLICES``
-    [m]."""
+    how much more the learner values it (its value minus the tripod action's [m]), its situation
+    and action, and what it costs: the advance of a fork of the robot that takes the tripod's
+    action, then the greedy gait, minus that of one that takes the departure, then the same
+    gait, over ``FORK_SLICES`` [m]."""
 
     name = "greedy"
 
@@ -176,6 +180,7 @@ class AgainstTripod:
         self.gait = Greedy(learner)  # what follows the first slice in a fork
         self.hexapod = hexapod
         self.partial: list[bool] = []
+        self.departed: list[tuple[int, int]] = []  # (situation, action)
         self.preferred_by: list[float] = []
         self.cost: list[float] = []
 
@@ -185,6 +190,7 @@ class AgainstTripod:
         if action != tripod:
             values = self.learner.values(s)
             self.partial.append(bool((ACTIONS[action] & ~ACTIONS[tripod]) == 0))
+            self.departed.append((s, action))
             self.preferred_by.append(float(values[action] - values[tripod]))
             tried = [
                 sum(fork_advance(self.hexapod, up_list(ACTIONS[a]), self.gait, FORK_SLICES - 1))
@@ -192,6 +198,34 @@ class AgainstTripod:
             ]
             self.cost.append(tried[0] - tried[1])
         return decision(action, rear_margin)
+
+
+SHARED_DEPTH = 12
+"""Most relevant rules of each action compared in the row "rules the two actions share"."""
+
+
+def most_common_departure(greedy: AgainstTripod, watch: Watch, learner) -> dict[str, float]:
+    """The deployed departures' most common (situation, action): its share of the departures,
+    how often the learning run met that situation and executed there that action and the
+    tripod's, and, for partial rules, the share of the departure's ``SHARED_DEPTH`` most
+    relevant rules that are among the tripod action's (rules that value both alike)."""
+    if not greedy.departed:
+        return {}
+    pairs, counts = np.unique(np.array(greedy.departed), axis=0, return_counts=True)
+    (s, action), n = pairs[np.argmax(counts)], counts.max()
+    met = watch.columns["situation"] == s
+    executed = watch.columns["action"][met]
+    tripod = feature_tripod(int(s))
+    out = {
+        "top_share": n / len(greedy.departed),
+        "top_met": met.mean(),
+        "top_tried": np.sum(executed == action),
+        "top_tripod": np.sum(executed == tripod),
+    }
+    if isinstance(learner, PartialRuleLearner):
+        top = ranked(learner.rules, int(s), learner.params, SHARED_DEPTH)
+        out["top_shared"] = np.isin(top[:, action], top[:, tripod]).mean()
+    return out
 
 
 SWITCH_WINDOW = 2000
@@ -257,7 +291,7 @@ def _diagnose(job) -> dict[str, float]:
         "cost": np.mean(greedy.cost) if greedy.cost else np.nan,
         "worse": np.mean(np.array(greedy.cost) > 0) if greedy.cost else np.nan,
         "online_departures": cols["departs"].mean(),
-    }
+    } | most_common_departure(greedy, watch, learner)
     if acting.switch is not None:
         k, w = acting.switch, SWITCH_WINDOW
         out["before"] = watch.columns["advance"][max(k - w, 0) : k].mean()
@@ -300,6 +334,16 @@ ROWS = [
     ("tripod_return", "what the tripod gets there (the learner's target) [mm]", 1000, ".2f"),
     ("cost", f"a departure's cost over {FORK_SLICES} slices, forked [mm]", 1000, ".1f"),
     ("worse", "departures that lose in the fork", 100, ".0f%"),
+    ("top_share", "departures in their most common situation and action", 100, ".1f%"),
+    ("top_met", "that situation, in the learning run", 100, ".2f%"),
+    ("top_tried", "there, the departure executed while learning [slices]", 1, ".0f"),
+    ("top_tripod", "there, the tripod's action executed while learning [slices]", 1, ".0f"),
+    (
+        "top_shared",
+        f"there, the departure's {SHARED_DEPTH} most relevant rules among the tripod's",
+        100,
+        ".0f%",
+    ),
     ("online_departures", "online slices whose greedy action is not the tripod's", 100, ".2f%"),
     ("before", f"{SWITCH_WINDOW} slices before the switch [mm/slice]", 1000, ".2f"),
     ("after", f"{SWITCH_WINDOW} slices after it [mm/slice]", 1000, ".2f"),

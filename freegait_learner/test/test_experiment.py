@@ -12,7 +12,7 @@ from freegait_learner.diagram import fig2_offsets
 from freegait_learner.diagram import main as diagram_main
 from freegait_learner.experiment import SCENARIOS, Trace, learn, run
 from freegait_learner.learned import Greedy
-from freegait_learner.partial_rules import ACTIONS, PartialRuleParams
+from freegait_learner.partial_rules import ACTIONS, PartialRuleLearner, PartialRuleParams
 from freegait_msgs.robot import is_stable
 from freegait_sim.hexapod import Hexapod
 
@@ -261,6 +261,34 @@ def test_the_tripod_is_a_policy_of_the_12_features_and_departures_from_it_are_co
     # each departure was tried on forks of the robot, which left the robot as it was
     assert np.array_equal(walked.advance, run(Greedy(LiftsFourAndFive()), params, 0, 50).advance)
     assert len(against.cost) == 50 and np.mean(against.cost) > 0
+
+
+def test_the_departures_most_common_situation_is_counted_in_the_learning_run():
+    from freegait_learner.diagnose import (
+        AgainstTripod,
+        Watch,
+        feature_tripod,
+        most_common_departure,
+    )
+
+    tripod = feature_tripod(0)  # every leg down: legs 1, 4, 5 up
+    other = int(np.flatnonzero(ACTIONS == 0b010001)[0])  # legs 1 and 5 up: 4 stays down
+    watch = Watch(5)  # the learning run: situation 0 four times, the tripod's action thrice
+    for k, (s, a) in enumerate([(0, tripod), (0, other), (0, tripod), (7, other), (0, tripod)]):
+        watch._set("situation", k, s)
+        watch._set("action", k, a)
+    greedy = AgainstTripod(None, Hexapod(SCENARIOS["headings"]))
+    greedy.departed = [(0, other), (5, other), (0, other)]
+    # the first rules: the empty rule, then one rule per leg for its command "up" or "down":
+    # of the departure's 12 (the empty rule, its six rules, the empty rule five times more)
+    # all are the tripod action's but "leg 4 down"
+    learner = PartialRuleLearner()
+    out = most_common_departure(greedy, watch, learner)
+    assert out == pytest.approx(
+        {"top_share": 2 / 3, "top_met": 0.8, "top_tried": 1, "top_tripod": 3, "top_shared": 11 / 12}
+    )
+    greedy.departed = []
+    assert most_common_departure(greedy, watch, learner) == {}
 
 
 def test_the_baselines_environment_is_the_sim_and_its_reward():
