@@ -101,10 +101,9 @@ class Lookahead:
         self.rollout = STRATEGIES[rollout]()
 
     def decide(self, slice_: int, lifted, rear_margin) -> Decision:
-        rollout = self.rollout
         totals = [
-            sum(fork_advance(self.hexapod, up_list(mask), copy.deepcopy(rollout), self.horizon))
-            for mask in ACTIONS
+            sum(fork_advance(self.hexapod, up_list(m), copy.deepcopy(self.rollout), self.horizon))
+            for m in ACTIONS
         ]
         up = up_list(ACTIONS[int(np.argmax(totals))])
         # the rollout strategy follows the real robot, so that what it remembers is its own
