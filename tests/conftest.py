@@ -37,6 +37,7 @@ from freegait_msgs.contract import (
     TERRAIN,
 )
 from freegait_msgs.msg import Experience, GaitState, LegStates, Reward, RuleSet, StepCommand
+from freegait_msgs.node_main import teardown_turn
 from freegait_sim.node import DIAGNOSTIC_NAME as SIM_DIAGNOSTICS
 
 TOP = Path(__file__).resolve().parent.parent
@@ -94,11 +95,14 @@ class Graph:
             self.executor.spin_once(timeout_sec=0.05)
 
     def close(self) -> None:
-        for node in self.nodes:
-            self.executor.remove_node(node)
-            node.destroy_node()
-        self.executor.shutdown()
-        rclpy.try_shutdown(context=self.context)
+        """Its nodes destroyed and its context shut down, in turn with the started processes'
+        teardowns (``node_main.teardown_turn``)."""
+        with teardown_turn():
+            for node in self.nodes:
+                self.executor.remove_node(node)
+                node.destroy_node()
+            self.executor.shutdown()
+            rclpy.try_shutdown(context=self.context)
 
 
 @pytest.fixture

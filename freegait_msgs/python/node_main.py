@@ -131,8 +131,10 @@ TEARDOWN_WAIT = 10.0
 """Longest a process waits for another one's ROS teardown before it does its own [s]."""
 
 
-def teardown(node: Node) -> None:
-    """Destroy ``node`` and shut the default context down, one process of this user at a time.
+@contextlib.contextmanager
+def teardown_turn() -> Iterator[None]:
+    """Run the body (a ROS teardown: nodes destroyed, a context shut down) in its turn: one
+    process of this user at a time.
 
     Fast DDS (2.14) can deadlock deleting a participant while another process's participant is
     being deleted at the same moment (a node stuck in ``destroy_node`` until SIGKILL; about once
@@ -149,11 +151,17 @@ def teardown(node: Node) -> None:
         deadline = time.monotonic() + TEARDOWN_WAIT
         while lock and not _my_turn(lock) and time.monotonic() < deadline:
             time.sleep(0.005)
-        node.destroy_node()
-        rclpy.try_shutdown()
+        yield
     finally:
         if lock:
             lock.close()  # releases the lock
+
+
+def teardown(node: Node) -> None:
+    """Destroy ``node`` and shut the default context down, in its turn (``teardown_turn``)."""
+    with teardown_turn():
+        node.destroy_node()
+        rclpy.try_shutdown()
 
 
 def _my_turn(lock) -> bool:
