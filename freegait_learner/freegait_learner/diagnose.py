@@ -38,7 +38,7 @@ from __future__ import annotations
 import argparse
 import sys
 from concurrent.futures import ProcessPoolExecutor
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 
 import numpy as np
 
@@ -179,7 +179,6 @@ class AgainstTripod:
         self.learner = learner
         self.gait = Greedy(learner)  # what follows the first slice in a fork
         self.hexapod = hexapod
-        self.partial: list[bool] = []
         self.departed: list[tuple[int, int]] = []  # (situation, action)
         self.preferred_by: list[float] = []
         self.cost: list[float] = []
@@ -189,7 +188,6 @@ class AgainstTripod:
         action, tripod = self.learner.greedy(s), feature_tripod(s)
         if action != tripod:
             values = self.learner.values(s)
-            self.partial.append(bool((ACTIONS[action] & ~ACTIONS[tripod]) == 0))
             self.departed.append((s, action))
             self.preferred_by.append(float(values[action] - values[tripod]))
             tried = [
@@ -198,6 +196,11 @@ class AgainstTripod:
             ]
             self.cost.append(tried[0] - tried[1])
         return decision(action, rear_margin)
+
+    @property
+    def partial(self) -> list[bool]:
+        """For each departure, whether it lifts a part of the tripod's legs."""
+        return [bool((ACTIONS[a] & ~ACTIONS[feature_tripod(s)]) == 0) for s, a in self.departed]
 
 
 SHARED_DEPTH = 12
@@ -222,8 +225,9 @@ def most_common_departure(greedy: AgainstTripod, watch: Watch, learner) -> dict[
         "top_tried": np.sum(executed == action),
         "top_tripod": np.sum(executed == tripod),
     }
-    if isinstance(learner, PartialRuleLearner):
-        top = ranked(learner.rules, int(s), learner.params, SHARED_DEPTH)
+    if isinstance(learner, PartialRuleLearner):  # in order of relevance (pessimism off)
+        by_relevance = replace(learner.params, pessimism=0)
+        top = ranked(learner.rules, int(s), by_relevance, SHARED_DEPTH)
         out["top_shared"] = np.isin(top[:, action], top[:, tripod]).mean()
     return out
 
