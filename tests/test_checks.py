@@ -91,6 +91,8 @@ def rule_set(rules, **change) -> RuleSet:
         (rule_set([rule()], robots=["robot1", "robot2"], robots_next=[4]), "2 robots but 1 next"),
         (rule_set([rule()], beta=1.0), "beta"),
         (rule_set([rule()], empty_rule_error=math.inf), "empty rule error"),
+        (rule_set([rule()], support=math.nan), "support nan out of"),
+        (rule_set([rule()], support=1.5), "support 1.5 out of"),
         (rule_set([rule()], removed_ids=list(range(checks.MAX_RULES + 1))), "too many"),
         (rule_set([rule()], removed_ids=[0]), "removing the empty rule"),
         (rule_set([rule()], snapshot=True, removed_ids=[]), "without the empty rule"),

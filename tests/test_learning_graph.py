@@ -60,7 +60,7 @@ def add_sim(graph, seed: int) -> SimNode:
         {},
         {"n_step": 3, "gamma": 0.8, "average_values": True},
         {"features": "margins"},
-        {"consolidate": 100, "pessimism": 6},
+        {"consolidate": 100, "pessimism": 6, "support": 0.1},
     ],
     ids=["paper", "n_step", "margins", "consolidate"],
 )

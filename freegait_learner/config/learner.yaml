@@ -48,5 +48,7 @@
     consolidate: 0
     # Once consolidating, each action is valued by the lowest q among its this many most relevant rules (the empty rule where it has fewer), not by its winner's alone: a rule fitted on a wider view is overruled by one that knows the situation better (our switch; 0 or 1: the winner's, the paper's; docs/learner.md, "Online learning that stops paying").
     pessimism: 0
+    # Once consolidating, the greedy choice is among the actions the rules have experience of: an action's support is the most updates of an active rule that singles it out among the situation's actions (its command sets every leg that can move), and an action whose support is below this fraction of the best-supported action's is not a candidate (every action is where no rule singles one out) (our switch, as batch-constrained offline RL keeps to the actions of its data; 0: every action, the paper's; docs/learner.md, "Online learning that stops paying").
+    support: 0.0
     # The situation's features: paper, the paper's 12 bits; margins, those and two bits per leg on its rear margin, below 10 mm and below 25 mm (24 bits, beyond the paper; docs/learner.md).
     features: paper

@@ -53,7 +53,8 @@ def rule_set_msg(
 
 
 EVALUATION = (
-    "descend", "fading", "command_winners", "tie_break", "consolidate", "pessimism", "features"
+    "descend", "fading", "command_winners", "tie_break", "consolidate", "pessimism", "support",
+    "features",
 )  # fmt: skip
 """The learner's parameters that decide how actions are evaluated (and on which features),
 carried by every RuleSet (with beta and eta) so that an acting node evaluates exactly as the

@@ -120,6 +120,17 @@ class PartialRuleParams:
         "switch; 0 or 1: the winner's, the paper's; docs/learner.md, \"Online learning that "
         'stops paying").',
     )
+    support: float = param(
+        0.0,
+        "Once consolidating, the greedy choice is among the actions the rules have experience "
+        "of: an action's support is the most updates of an active rule that singles it out "
+        "among the situation's actions (its command sets every leg that can move), and an "
+        "action whose support is below this fraction of the best-supported action's is not a "
+        "candidate (every action is where no rule singles one out) (our switch, as "
+        "batch-constrained offline RL keeps to the actions of its data; 0: every action, the "
+        "paper's; docs/learner.md, "
+        '"Online learning that stops paying").',
+    )
     features: str = param(
         "paper",
         "The situation's features: paper, the paper's 12 bits; margins, those and two bits per "
@@ -129,6 +140,8 @@ class PartialRuleParams:
 
     def __post_init__(self) -> None:
         check_features(self.features)
+        if not 0.0 <= self.support <= 1.0:
+            raise ValueError(f"support {self.support} out of [0, 1]")
 
 
 def features(lifted: Sequence[bool], rear_margin: Sequence[float]) -> int:
@@ -308,6 +321,22 @@ def lifted_mask(situation: int) -> int:
     return sum(1 << leg for leg in range(6) if situation >> (2 * leg) & 1)
 
 
+def supported(rules: RuleSet, situation: int, params: PartialRuleParams) -> np.ndarray:
+    """shape (18,): the actions that ``params.support`` leaves candidates in ``situation``. An
+    action's support is the most updates of an active rule that singles it out among the
+    situation's actions, a rule whose command sets every leg that can move (with ``descend``
+    the legs on the ground); an action is supported when that is at least ``params.support``
+    times the best-supported action's. Where no rule singles out any action, every action is."""
+    free = 0b111111 & ~lifted_mask(situation) if params.descend else 0b111111
+    rows = np.flatnonzero(rules.active(situation))
+    rows = rows[(rules.command_mask[rows] & free) == free]
+    support = np.max(
+        np.where(rules.accordance(rows), rules.updates[rows, None], 0), axis=0, initial=0
+    )
+    best = support[valid(situation, params)].max()
+    return support >= params.support * best if best else np.ones(len(ACTIONS), dtype=bool)
+
+
 def ranked(rules: RuleSet, situation: int, params: PartialRuleParams, depth: int) -> np.ndarray:
     """shape (depth, 18): for each action, its ``depth`` most relevant active rules in accordance
     with it, most relevant first (ties: the lowest row, the oldest rule); row 0, the empty rule,
@@ -355,7 +384,8 @@ def evaluate(
     draw per winning rule; the largest guess among the situation's actions is executed (with
     ``tie_break``, ties go to the action whose next most relevant rules predict more).
     ``explore=False``, or rules that are ``consolidating``, take the winners' q (what the rules
-    have learned; ``rng`` is not drawn from)."""
+    have learned; ``rng`` is not drawn from); consolidating with ``support``, only the actions
+    ``supported`` are candidates."""
     top = ranked(rules, situation, params, 3 if params.tie_break else 1)
     w = top[0]
     guesses = rules.q[w].copy()
@@ -365,7 +395,10 @@ def evaluate(
         if params.fading:
             width = width / np.sqrt(rules.updates[unique] + 1.0)
         guesses += (rng.uniform(-2.0, 2.0, size=len(unique)) * width)[index]
-    guesses[~valid(situation, params)] = -np.inf
+    candidates = valid(situation, params)
+    if params.support and consolidating(rules, params):
+        candidates &= supported(rules, situation, params)
+    guesses[~candidates] = -np.inf
     if params.tie_break:  # lexsort: the last key is the primary one
         action = int(np.lexsort([*(rules.q[row] for row in top[:0:-1]), guesses])[-1])
     else:

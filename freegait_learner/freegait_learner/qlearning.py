@@ -45,6 +45,12 @@ class QLearningParams:
         "Slices learned after which the learner consolidates, as the partial-rule learner's: "
         "greedy (no epsilon), and each entry's Q the average of all its updates (0: never).",
     )
+    support: float = param(
+        0.0,
+        "Once consolidating, the greedy choice is among the actions executed in the situation "
+        "at least this fraction of the times of the most executed one, as the partial-rule "
+        "learner's support (0: every action).",
+    )
     features: str = param(
         "paper",
         "The situation's features, as the partial-rule learner's: paper (12 bits) or margins (24).",
@@ -52,6 +58,8 @@ class QLearningParams:
 
     def __post_init__(self) -> None:
         check_features(self.features)
+        if not 0.0 <= self.support <= 1.0:
+            raise ValueError(f"support {self.support} out of [0, 1]")
 
 
 class QLearner:
@@ -71,7 +79,7 @@ class QLearner:
 
     def act(self, situation: int, rng: np.random.Generator) -> int:
         explore = rng.random() < self.params.epsilon and not self.consolidating
-        row = self.values(situation)
+        row = self.candidates(situation)
         best = np.flatnonzero(row == row.max())
         action = int(rng.integers(len(ACTIONS))) if explore else int(rng.choice(best))
         self._last = (situation, action)
@@ -89,9 +97,19 @@ class QLearner:
         """shape (18,): each action's Q in ``situation`` (read only)."""
         return self.q.get(situation, self.unmet)
 
+    def candidates(self, situation: int) -> np.ndarray:
+        """shape (18,): the Q of the actions a greedy choice compares, -inf for those that
+        ``support`` leaves out once consolidating."""
+        row = self.values(situation)
+        n = self.n.get(situation)
+        if not (self.params.support and self.consolidating and n is not None):
+            return row
+        return np.where(n >= self.params.support * n.max(), row, -np.inf)
+
     def greedy(self, situation: int) -> int:
-        """The action of largest Q (the first on a tie), without exploration."""
-        return int(np.argmax(self.values(situation)))
+        """The action of largest Q (the first on a tie) among the ``candidates``, without
+        exploration."""
+        return int(np.argmax(self.candidates(situation)))
 
     def learn(
         self, reward: float, next_situation: int, rng: np.random.Generator, stream: Hashable = 0

@@ -19,6 +19,7 @@ from freegait_learner.partial_rules import (
     margin_features,
     ranked,
     situation,
+    supported,
     up_list,
     valid,
     winners,
@@ -189,6 +190,21 @@ def test_a_consolidating_q_learner_stops_exploring_and_averages():
     assert learner.q[5][4] == pytest.approx(0.01 + (target - 0.01) / (updates + 1))
 
 
+def test_a_consolidating_q_learner_with_support_keeps_to_the_actions_it_executed():
+    # Situation 5: action 2 executed 20 times (Q 0.01), action 7 once (Q 0.03), the others never
+    # (their optimistic initial 0.15). Greedy picks an unexecuted action, with support 0.1 the
+    # most valued of those executed at least twice (a tenth of 20): action 2.
+    for support, greedy in ((0.0, 0), (0.01, 7), (0.1, 2)):
+        learner = QLearner(QLearningParams(consolidate=1, support=support))
+        learner.q[5], learner.n[5] = np.full(18, 0.15), np.zeros(18)
+        learner.q[5][[2, 7]], learner.n[5][[2, 7]] = (0.01, 0.03), (20, 1)
+        learner.learned = 21
+        assert learner.greedy(5) == greedy, support
+        if support:  # (without, act draws among the 16 tied at 0.15)
+            assert learner.act(5, np.random.default_rng(0)) == greedy, support
+    assert QLearner(QLearningParams(consolidate=1, support=0.1)).greedy(6) == 0  # never met
+
+
 JAIR = PartialRuleParams(
     eta=7.0, descend=False, fading=False, command_winners=False, tie_break=False,
     create_on_miss=False,
@@ -322,6 +338,39 @@ def test_pessimism_lets_a_less_relevant_rule_overrule_the_winner_once_consolidat
         assert np.all(learner.values(0)[leg1] == (0.05 if lifts_leg1 else 0.01))
 
 
+def test_support_keeps_the_greedy_choice_to_actions_the_rules_have_experience_of():
+    # Every action with leg 1 up is worth R1's 0.05; the tie goes to the next most relevant rule,
+    # R3 (0.04, "leg 1 alone", 5 updates) over R2 (0.03, the tripod 1, 4, 5, 100 updates): both
+    # set all six legs, so each singles out its action. Once consolidating, support 0.1 leaves
+    # only the actions with at least 10 such updates: the tripod's. Without R2 and R3 no rule
+    # singles out an action and every action stays a candidate.
+    all_legs = 0b111111
+    rows = [(0, 0, 0, 0), (0, 0, 0b1, 0b1), (0, 0, all_legs, 0b011001), (0, 0, all_legs, 0b1)]
+    n = len(rows)
+    rules = RuleSet(
+        view_mask=np.array([r[0] for r in rows]), view_values=np.array([r[1] for r in rows]),
+        command_mask=np.array([r[2] for r in rows]), command_values=np.array([r[3] for r in rows]),
+        q=np.array([0.02, 0.05, 0.03, 0.04]), e=np.array([0.02, 0.001, 0.01, 0.01]),
+        i=np.full(n, 60), updates=np.array([10, 100, 100, 5]), ids=np.arange(n), n_initial=n,
+        next_id=n,
+    )  # fmt: skip
+    tripod, leg1 = ACTIONS.tolist().index(0b011001), ACTIONS.tolist().index(0b1)
+    for params, executed in (
+        (PartialRuleParams(consolidate=10), leg1),
+        (PartialRuleParams(consolidate=11, support=0.1), leg1),
+        (PartialRuleParams(consolidate=10, support=0.1), tripod),
+        (PartialRuleParams(consolidate=10, support=0.01), leg1),
+    ):
+        assert PartialRuleLearner(params, rules).greedy(0) == executed, params
+    assert supported(rules, 0, PartialRuleParams(support=0.1)).tolist() == [
+        a in (tripod,) for a in range(len(ACTIONS))
+    ]
+    no_full = RuleSet(**{a: getattr(rules, a)[:2] for a in RuleSet.ARRAYS}, n_initial=2, next_id=2)
+    assert supported(no_full, 0, PartialRuleParams(support=0.1)).all()
+    with pytest.raises(ValueError, match="support nan"):
+        PartialRuleParams(support=float("nan"))
+
+
 def test_rule_file_round_trip(tmp_path):
     learner = PartialRuleLearner(PartialRuleParams(mu=80))
     for _ in walk(learner, 200):
@@ -410,10 +459,16 @@ def at(t: int):
 def test_rule_mirror_follows_increments_with_creations_and_removals():
     from freegait_learner.conversions import RuleMirror, rule_set_msg
 
-    params = PartialRuleParams(mu=50)
+    # evaluation switches off their defaults (they act only once consolidating: never here)
+    params = PartialRuleParams(mu=50, consolidate=10**6, pessimism=3, support=0.2)
     learner = PartialRuleLearner(params)
     mirror = RuleMirror()
     assert mirror.apply(rule_set_msg(learner.rules, params, 0, at(0)))
+    assert (mirror.params.consolidate, mirror.params.pessimism, mirror.params.support) == (
+        10**6,
+        3,
+        0.2,
+    )
     removed = 0
     for k, lr in enumerate(walk(learner, 300), start=1):
         changed = lr.updated_ids + lr.created_ids

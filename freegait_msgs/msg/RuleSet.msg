@@ -36,6 +36,9 @@ bool tie_break            # tied guesses are ranked by the actions' next most re
 uint32 consolidate        # from this many slices learned (the empty rule's updates) on, greedy
 uint32 pessimism          # once consolidating, an action is valued by the lowest q of its this
                           # many most relevant rules (0 or 1: its winner's)
+float64 support           # once consolidating, an action is a candidate only if a rule that
+                          # singles it out (its command sets every leg that can move) has at
+                          # least this fraction of the updates of the best-supported action's
 # Several robots (the learner's robots parameter): how far the learner has taken each robot's
 # slices, so that a gait acting with the latest rules waits when its robot runs too far ahead of
 # it (the gait's max_lead) instead of the learner losing slices. Empty with one robot (`slice`).

@@ -108,6 +108,8 @@ def rule_set(msg) -> str | None:
         return f"{len(msg.robots)} robots but {len(msg.robots_next)} next slices"
     if not (0.0 < msg.beta < 1.0 and msg.eta > 0.0 and math.isfinite(msg.eta)):
         return f"beta {msg.beta} / eta {msg.eta} out of range"
+    if not 0.0 <= msg.support <= 1.0:
+        return f"support {msg.support} out of [0, 1]"
     if not (math.isfinite(msg.empty_rule_error) and msg.empty_rule_error >= 0.0):
         return f"empty rule error {msg.empty_rule_error}"
     ids = np.asarray(msg.ids)
