@@ -47,8 +47,9 @@ echo "== 3. step sequence diagram from the posture of Fig. 2, hand-coded and lea
 echo "== 4. Fig. 1: learning online from scratch, 20000 slices (out/learning_curve.png)"
 # the learner's best documented switches (docs/learner.md): n-step targets, consolidating at 5000
 "$ws/run" freegait_learner learning_curve --slices 20000 --window 2000 --agents partial_rules \
-  --set n_step=3 --set gamma=0.8 --set average_values=true --set consolidate=5000 \
-  --lookahead-slices 300 --out "$out/learning_curve.png" --save-rules "$out/rules.json" \
+  --set n_step=3 --set gamma=0.9 --set average_values=true --set consolidate=5000 \
+  --set support=0.1 --lookahead-slices 300 --out "$out/learning_curve.png" \
+  --save-rules "$out/rules.json" \
   | tee "$out/learning.md"
 
 echo "== 5. the learning graph over DDS from the rules of step 4, recorded (out/bag)"
@@ -62,9 +63,10 @@ cat > "$out/from_rules.yaml" <<EOF
     rules_file: $out/rules.json
     save_every: 0
     n_step: 3
-    gamma: 0.8
+    gamma: 0.9
     average_values: true
     consolidate: 5000
+    support: 0.1
 EOF
 "$ws/run" freegait_gait launch_graph --graph "$share/config/graph_learning.yaml" \
   --params "$share/config/experiment.yaml" --params "$out/from_rules.yaml" &
