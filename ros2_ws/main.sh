@@ -45,7 +45,8 @@ echo "== 3. step sequence diagram from the posture of Fig. 2, hand-coded and lea
 "$ws/run" freegait_learner step_diagram --strategies basic ccn learned --out "$out/step_diagram.png"
 
 echo "== 4. Fig. 1: learning online from scratch, 20000 slices (out/learning_curve.png)"
-# the learner's best documented switches (docs/learner.md): n-step targets, consolidating at 5000
+# the learner's best documented switches (docs/learner.md): n-step targets at gamma 0.9,
+# consolidating at 5000, greedy among the actions the rules support
 "$ws/run" freegait_learner learning_curve --slices 20000 --window 2000 --agents partial_rules \
   --set n_step=3 --set gamma=0.9 --set average_values=true --set consolidate=5000 \
   --set support=0.1 --lookahead-slices 300 --out "$out/learning_curve.png" \

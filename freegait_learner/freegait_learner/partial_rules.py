@@ -140,8 +140,7 @@ class PartialRuleParams:
 
     def __post_init__(self) -> None:
         check_features(self.features)
-        if not 0.0 <= self.support <= 1.0:
-            raise ValueError(f"support {self.support} out of [0, 1]")
+        check_support(self.support)
 
 
 def features(lifted: Sequence[bool], rear_margin: Sequence[float]) -> int:
@@ -181,6 +180,12 @@ def check_features(name: str) -> None:
     """ValueError unless ``name`` is a feature set (a learner's ``features`` parameter)."""
     if name not in FEATURES:
         raise ValueError(f"features must be one of {sorted(FEATURES)}, not {name!r}")
+
+
+def check_support(support: float) -> None:
+    """Raise ``ValueError`` unless ``support`` (a learner's parameter) is a fraction in [0, 1]."""
+    if not 0.0 <= support <= 1.0:
+        raise ValueError(f"support {support} out of [0, 1]")
 
 
 def situation(feature_set: str, lifted: Sequence[bool], rear_margin: Sequence[float]) -> int:
@@ -321,20 +326,22 @@ def lifted_mask(situation: int) -> int:
     return sum(1 << leg for leg in range(6) if situation >> (2 * leg) & 1)
 
 
-def supported(rules: RuleSet, situation: int, params: PartialRuleParams) -> np.ndarray:
-    """shape (18,): the actions that ``params.support`` leaves candidates in ``situation``. An
-    action's support is the most updates of an active rule that singles it out among the
+def supported(
+    rules: RuleSet, situation: int, params: PartialRuleParams, candidates: np.ndarray
+) -> np.ndarray:
+    """shape (18,): the ``candidates`` (the situation's actions) that ``params.support`` leaves.
+    An action's support is the most updates of an active rule that singles it out among the
     situation's actions, a rule whose command sets every leg that can move (with ``descend``
-    the legs on the ground); an action is supported when that is at least ``params.support``
-    times the best-supported action's. Where no rule singles out any action, every action is."""
+    the legs on the ground); an action is left when that is at least ``params.support`` times
+    the best-supported candidate's. Where no rule singles out any candidate, every one is left."""
     free = 0b111111 & ~lifted_mask(situation) if params.descend else 0b111111
     rows = np.flatnonzero(rules.active(situation))
     rows = rows[(rules.command_mask[rows] & free) == free]
     support = np.max(
         np.where(rules.accordance(rows), rules.updates[rows, None], 0), axis=0, initial=0
     )
-    best = support[valid(situation, params)].max()
-    return support >= params.support * best if best else np.ones(len(ACTIONS), dtype=bool)
+    best = support[candidates].max()
+    return candidates & (support >= params.support * best) if best else candidates
 
 
 def ranked(rules: RuleSet, situation: int, params: PartialRuleParams, depth: int) -> np.ndarray:
@@ -397,7 +404,7 @@ def evaluate(
         guesses += (rng.uniform(-2.0, 2.0, size=len(unique)) * width)[index]
     candidates = valid(situation, params)
     if params.support and consolidating(rules, params):
-        candidates &= supported(rules, situation, params)
+        candidates = supported(rules, situation, params, candidates)
     guesses[~candidates] = -np.inf
     if params.tie_break:  # lexsort: the last key is the primary one
         action = int(np.lexsort([*(rules.q[row] for row in top[:0:-1]), guesses])[-1])

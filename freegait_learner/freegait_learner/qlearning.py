@@ -9,7 +9,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from freegait_learner.partial_rules import ACTIONS, check_features
+from freegait_learner.partial_rules import ACTIONS, check_features, check_support
 from freegait_learner.returns import Returns
 from freegait_msgs.params import param
 
@@ -58,8 +58,7 @@ class QLearningParams:
 
     def __post_init__(self) -> None:
         check_features(self.features)
-        if not 0.0 <= self.support <= 1.0:
-            raise ValueError(f"support {self.support} out of [0, 1]")
+        check_support(self.support)
 
 
 class QLearner:

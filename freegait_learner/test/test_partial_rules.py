@@ -362,13 +362,18 @@ def test_support_keeps_the_greedy_choice_to_actions_the_rules_have_experience_of
         (PartialRuleParams(consolidate=10, support=0.01), leg1),
     ):
         assert PartialRuleLearner(params, rules).greedy(0) == executed, params
-    assert supported(rules, 0, PartialRuleParams(support=0.1)).tolist() == [
-        a in (tripod,) for a in range(len(ACTIONS))
-    ]
+    every = np.ones(len(ACTIONS), dtype=bool)
+    left = supported(rules, 0, PartialRuleParams(support=0.1), every)
+    assert left.tolist() == [a == tripod for a in range(len(ACTIONS))]
     no_full = RuleSet(**{a: getattr(rules, a)[:2] for a in RuleSet.ARRAYS}, n_initial=2, next_id=2)
-    assert supported(no_full, 0, PartialRuleParams(support=0.1)).all()
-    with pytest.raises(ValueError, match="support nan"):
-        PartialRuleParams(support=float("nan"))
+    assert supported(no_full, 0, PartialRuleParams(support=0.1), every).all()
+    # the best-supported among the candidates sets the bar: without the tripod, "leg 1 alone"
+    assert supported(rules, 0, PartialRuleParams(support=0.1), every & (ACTIONS != 0b011001))[leg1]
+    for bad in (float("nan"), 1.5):
+        with pytest.raises(ValueError, match=f"support {bad}"):
+            PartialRuleParams(support=bad)
+        with pytest.raises(ValueError, match=f"support {bad}"):
+            QLearningParams(support=bad)
 
 
 def test_rule_file_round_trip(tmp_path):
