@@ -45,12 +45,10 @@ echo "== 3. step sequence diagram from the posture of Fig. 2, hand-coded and lea
 "$ws/run" freegait_learner step_diagram --strategies basic ccn learned --out "$out/step_diagram.png"
 
 echo "== 4. Fig. 1: learning online from scratch, 20000 slices (out/learning_curve.png)"
-# the learner's best documented switches (docs/learner.md): n-step targets at gamma 0.9,
-# consolidating at 5000, greedy among the actions the rules support
+# the learner's defaults, its best documented switches (docs/learner.md): n-step targets at
+# gamma 0.9, consolidating at 5000, greedy among the actions the rules support
 "$ws/run" freegait_learner learning_curve --slices 20000 --window 2000 --agents partial_rules \
-  --set n_step=3 --set gamma=0.9 --set average_values=true --set consolidate=5000 \
-  --set support=0.1 --lookahead-slices 300 --out "$out/learning_curve.png" \
-  --save-rules "$out/rules.json" \
+  --lookahead-slices 300 --out "$out/learning_curve.png" --save-rules "$out/rules.json" \
   | tee "$out/learning.md"
 
 echo "== 5. the learning graph over DDS from the rules of step 4, recorded (out/bag)"
@@ -58,16 +56,11 @@ rm -rf "$out/bag"
 share="$ws/install/freegait_gait/share/freegait_gait"
 cat > "$out/from_rules.yaml" <<EOF
 # The learner resumes from the rules learning_curve learned on seed 0 (and does not save them),
-# with step 4's switches: consolidated, the gait acts greedily on them and the learner goes on.
+# with its defaults, step 4's: consolidated, the gait acts greedily on them and the learner goes on.
 /**/freegait_learner:
   ros__parameters:
     rules_file: $out/rules.json
     save_every: 0
-    n_step: 3
-    gamma: 0.9
-    average_values: true
-    consolidate: 5000
-    support: 0.1
 EOF
 "$ws/run" freegait_gait launch_graph --graph "$share/config/graph_learning.yaml" \
   --params "$share/config/experiment.yaml" --params "$out/from_rules.yaml" &

@@ -12,11 +12,15 @@ import signal
 import subprocess
 import time
 
+import numpy as np
 import pytest
 from conftest import CONFIG, TOP, Driver, processes_with, start, start_graph
 from rclpy.parameter import Parameter
 
 from freegait_gait.record import summarize
+from freegait_learner.experiment import SCENARIOS, run
+from freegait_msgs.contract import RULES, RULES_QOS
+from freegait_msgs.msg import RuleSet as RuleSetMsg
 from freegait_sim.probe import TripodProbe
 
 PARAMS = str(TOP / "freegait_sim" / "config" / "sim.yaml")
@@ -158,6 +162,32 @@ def test_learning_graph_as_processes_keeps_stepping_with_frequent_snapshots(grap
         code, out = stop(launcher)
     assert code == 0, out
     assert "does not continue" not in out
+
+
+def test_the_learning_graph_as_launched_walks_above_ccn_once_it_consolidates(graph, tmp_path):
+    # The learning graph as a user launches it: graph_learning.yaml with the paper's scenario
+    # (experiment.yaml), the learner on learner.yaml's defaults, the README's headline
+    # configuration, in lockstep, at a short budget: consolidating after 1500 slices, not the
+    # README's 5000 of 20000. Over slices 2000-2999 it walks at least as far as ccn on the same
+    # robot (seed 0, the graph's, in-process; the headings do not depend on the gait). The paper
+    # preset walks 32.1 mm/slice there, ccn 37.6, the defaults 40.8.
+    layer = tmp_path / "short.yaml"
+    layer.write_text("freegait_learner:\n  ros__parameters:\n    consolidate: 1500\n")
+    launcher = start_graph(
+        CONFIG / "graph_learning.yaml", CONFIG / "experiment.yaml", layer, domain=graph.domain
+    )
+    try:
+        watch = graph.add(Driver)
+        rules: list[RuleSetMsg] = []
+        watch.create_subscription(RuleSetMsg, RULES, rules.append, RULES_QOS)
+        graph.spin_until(lambda: 2999 in watch.rewards, 60, progress=lambda: len(watch.rewards))
+    finally:
+        code, out = stop(launcher)
+    assert code == 0, out
+    assert rules and all(m.support == 0.1 and m.consolidate == 1500 for m in rules[-10:])
+    learned = np.mean([watch.rewards[k].advance for k in range(2000, 3000)])
+    ccn = run("ccn", SCENARIOS["headings"], 0, 3000).advance[2000:].mean()
+    assert learned >= ccn, (learned, ccn)
 
 
 def test_recorder_process_keeps_every_slice_of_the_learning_graph(domain_id, tmp_path):

@@ -65,7 +65,8 @@ def test_the_learner_keeps_each_robots_slices_apart(graph):
     graph.spin_until(lambda: all(s.next == 5 for s in learner.streams))
     assert learner.learned == 5  # robot2's five slices, robot1's none
     assert [(s.held, s.lost) for s in learner.streams] == [(5, 0), (0, 0)]
-    assert int(learner.learner.rules.updates[0]) == 5
+    wait = learner.params.n_step - 1  # robot2's last slices wait for their n-step targets
+    assert int(learner.learner.rules.updates[0]) == 5 - wait
     graph.spin_until(lambda: len(increments) >= 10)
     assert [m.slice for m in increments[-10:]] == list(range(1, 11))  # one label sequence
 

@@ -22,6 +22,7 @@ from freegait_learner.experiment import SCENARIOS, learn, run
 from freegait_learner.learned import Learned
 from freegait_learner.node import DIAGNOSTIC_NAME as LEARNER_DIAGNOSTICS
 from freegait_learner.node import LearnerNode
+from freegait_learner.partial_rules import PRESETS, PartialRuleParams
 from freegait_learner.partial_rules import RuleSet as CoreRules
 from freegait_msgs.contract import (
     EXPERIENCE,
@@ -55,16 +56,16 @@ def add_sim(graph, seed: int) -> SimNode:
 
 
 @pytest.mark.parametrize(
-    "switches",
+    ("switches", "slices"),
     [
-        {},
-        {"n_step": 3, "gamma": 0.8, "average_values": True},
-        {"features": "margins"},
-        {"consolidate": 100, "pessimism": 6, "support": 0.1},
+        (PRESETS["paper"], SLICES),
+        ({}, 400),  # the defaults' first rules are created after slice 200 on this seed
+        (PRESETS["paper"] | {"features": "margins"}, SLICES),
+        (PRESETS["paper"] | {"consolidate": 100, "pessimism": 6, "support": 0.1}, SLICES),
     ],
-    ids=["paper", "n_step", "margins", "consolidate"],
+    ids=["paper", "defaults", "margins", "consolidate"],
 )
-def test_lockstep_learning_over_dds_equals_the_in_process_run(graph, switches):
+def test_lockstep_learning_over_dds_equals_the_in_process_run(graph, switches, slices):
     add_sim(graph, SEED)
     graph.add(
         GaitNode,
@@ -83,19 +84,19 @@ def test_lockstep_learning_over_dds_equals_the_in_process_run(graph, switches):
     messages: list[RuleSet] = []
     watch.create_subscription(RuleSet, RULES, messages.append, RULES_QOS)
     watch.create_subscription(RuleSet, RULES_SNAPSHOT, messages.append, LATCHED_QOS)
-    graph.spin_until(lambda: any(m.slice >= SLICES and not m.snapshot for m in messages), 60)
+    graph.spin_until(lambda: any(m.slice >= slices and not m.snapshot for m in messages), 60)
 
-    reference = learn("partial_rules", SCENARIOS["headings"], SEED, SLICES, **switches)
+    reference = learn("partial_rules", SCENARIOS["headings"], SEED, slices, **switches)
     commands = {c.slice: up_mask(c.up) for c in watch.commands}
-    assert [commands[k] for k in range(SLICES)] == reference.actions.tolist()
-    assert [watch.rewards[k].advance for k in range(SLICES)] == reference.rewards.tolist()
+    assert [commands[k] for k in range(slices)] == reference.actions.tolist()
+    assert [watch.rewards[k].advance for k in range(slices)] == reference.rewards.tolist()
 
     mirror = RuleMirror()
     mirror.apply(next(m for m in messages if m.snapshot and m.slice == 0))
     for m in sorted((m for m in messages if not m.snapshot), key=lambda m: m.slice):
-        if m.slice <= SLICES:
+        if m.slice <= slices:
             assert mirror.apply(m)
-    assert mirror.slice == SLICES
+    assert mirror.slice == slices
     ours: CoreRules = reference.learner.rules
     for name in ("ids", "view_mask", "view_values", "command_mask", "command_values", "q", "e",
                  "i", "updates"):  # fmt: skip
@@ -130,16 +131,30 @@ def test_save_reset_services_and_snapshot_for_late_joiners(graph, tmp_path):
 
     saved = call("save")
     assert saved.success and path.exists()
-    assert len(rulefile.load(path)) == int(saved.message.split()[1])
+    in_file = rulefile.load(path)
+    assert len(in_file.rules) == int(saved.message.split()[1])
+    assert in_file.params == PartialRuleParams()  # the configuration they were learned with
     reset = call("reset")
     assert reset.success
     graph.spin_until(lambda: any(len(m.ids) == 37 for m in late))  # the initial controller
 
 
+def test_a_learner_resuming_from_rules_learned_otherwise_says_how(graph, tmp_path, capfd):
+    path = tmp_path / "rules.json"
+    paper = PartialRuleParams(**PRESETS["paper"])
+    rulefile.save(CoreRules.initial(paper.initial_error), path, paper)
+    learner = graph.add(LearnerNode, parameter_overrides=[Parameter("rules_file", value=str(path))])
+    err = capfd.readouterr().err
+    assert (
+        f"{path} was learned with other parameters: gamma 0.5 (here 0.9), n_step 1 (here 3)" in err
+    )
+    assert "support 0.0 (here 0.1)" in err and learner.params == PartialRuleParams()
+
+
 def test_frozen_rules_run_the_learned_gait_without_learning(graph, tmp_path):
     trained = learn("partial_rules", SCENARIOS["headings"], SEED, 600).learner
     path = tmp_path / "rules.json"
-    rulefile.save(trained.rules, path)
+    rulefile.save(trained.rules, path, trained.params)
     with pytest.raises(ValueError, match="rules_file must name an existing file"):
         graph.add(LearnerNode, parameter_overrides=[Parameter("learn", value=False)])
 
@@ -168,7 +183,7 @@ def test_frozen_rules_run_the_learned_gait_without_learning(graph, tmp_path):
     assert [watch.rewards[k].advance for k in range(slices)] == reference.advance.tolist()
     # nothing learned, nothing saved over the file
     assert messages and all(not m.ids and not m.removed_ids for m in messages)
-    loaded = rulefile.load(path)
+    loaded = rulefile.load(path).rules
     assert np.array_equal(loaded.q, trained.rules.q) and len(loaded) == len(trained.rules)
 
 
@@ -188,8 +203,10 @@ def test_the_learning_graph_goes_on_with_its_rules_when_the_sim_restarts(graph):
     add_sim(graph, SEED + 1)
     graph.spin_until(lambda: len(rewards) >= before + 30 and learner.next >= 30, 30)
     assert rewards[before : before + 30] == list(range(30))
-    # the rules went on learning from where the first run left them
-    assert int(learner.learner.rules.updates[0]) == updates + learner.next
+    # the rules went on learning from where the first run left them (a run's first n_step - 1
+    # slices are learned once their n-step targets are known; the old run's last ones never)
+    wait = learner.params.n_step - 1
+    assert int(learner.learner.rules.updates[0]) == updates + learner.next - wait
 
 
 def a_robot(graph, learner):

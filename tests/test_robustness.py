@@ -251,7 +251,7 @@ def test_a_killed_learner_is_respawned_and_resumes_from_its_file(graph, tmp_path
         assert len(learners) == 1
         subprocess.run(["kill", "-9", str(learners[0])], check=True)
         at_kill = max(learned)  # the empty rule is updated once a slice learned
-        in_file = int(rulefile.load(rules_file).updates[0])
+        in_file = int(rulefile.load(rules_file).rules.updates[0])
         resumed_before = len(watch.rewards)
         # respawned after its delay; the robot goes on from the rules of the file
         graph.spin_until(lambda: len(watch.rewards) >= resumed_before + 200, timeout=60)
@@ -343,8 +343,11 @@ def test_a_foreign_unstable_command_is_refused_and_never_learned(graph):
     assert watch.rewards[live].held and not any(watch.rewards[live].executed)
     graph.executor.add_node(learner)
     graph.spin_until(lambda: watch.executed(live + 30), timeout=30)  # the graph goes on
-    # the held slice reached no rule: the learner passed it with an empty increment
-    passed = increments[live + 1]
-    assert not passed.ids and not passed.removed_ids
-    assert increments[live + 2].ids  # and learned from the next one, executed by the gait
+    # the held slice reached no rule: the learner passed it with an empty increment, and the
+    # stream broke there, so the next slices (executed by the gait) wait for their n-step
+    # targets; then it learns from the first of them
+    n = learner.params.n_step
+    assert all(not increments[live + 1 + j].ids for j in range(n))
+    assert not increments[live + 1].removed_ids
+    assert increments[live + 1 + n].ids
     assert all(is_stable(s.lifted) for s in watch.states.values())

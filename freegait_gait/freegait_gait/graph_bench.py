@@ -24,7 +24,9 @@ first slice, until that mean first reaches ``--level``, with how old the rules w
 acted on (``rule_age``); ``--runs`` repeats each robot count and the table gives the medians. In
 lockstep (the default) every robot runs as fast as the machine lets it, so on a machine with fewer
 cores than processes robots share the CPU; ``--period`` runs them in realtime mode, as real
-robots run, each at its own fixed rate.
+robots run, each at its own fixed rate. ``--params`` layers parameter files on every graph it
+starts, after the scenario's (e.g. freegait_learner's ``config/learner_paper.yaml``: the learner
+of the paper preset).
 """
 
 from __future__ import annotations
@@ -253,10 +255,10 @@ def launch(graph: str, params: list[Path], domain: int, extra: tuple[str, ...] =
     return _run(cmd, domain)
 
 
-def graph_rate(graph: str, domain: int, seconds: float, warmup: float) -> dict:
-    """Slices per second of a graph in lockstep on the paper's scenario, by the robot's own
-    count, and each node's CPU."""
-    launcher = launch(graph, [CONFIG / "experiment.yaml"], domain)
+def graph_rate(graph: str, domain: int, seconds: float, warmup: float, params: list[Path]) -> dict:
+    """Slices per second of a graph in lockstep on the paper's scenario (``params`` layered on
+    top), by the robot's own count, and each node's CPU."""
+    launcher = launch(graph, [CONFIG / "experiment.yaml", *params], domain)
     session = Session(domain)
     try:
         clock = session.add(RobotClock)
@@ -405,11 +407,12 @@ def _node_pids(launcher: subprocess.Popen) -> dict[str, int]:
     return pids
 
 
-def soak(domain: int, slices: int, every: int) -> dict:
-    """The learning graph for ``slices`` slices: each node's resident memory after a warm-up of
-    ``every`` slices and at the end, the rate of each ``every`` slices, and the longest time the
-    robot's slice count stood still (a stall would show there; at the 1 s of its diagnostics)."""
-    launcher = launch("graph_learning.yaml", [CONFIG / "experiment.yaml"], domain)
+def soak(domain: int, slices: int, every: int, params: list[Path]) -> dict:
+    """The learning graph (``params`` layered on the scenario) for ``slices`` slices: each node's
+    resident memory after a warm-up of ``every`` slices and at the end, the rate of each
+    ``every`` slices, and the longest time the robot's slice count stood still (a stall would
+    show there; at the 1 s of its diagnostics)."""
+    launcher = launch("graph_learning.yaml", [CONFIG / "experiment.yaml", *params], domain)
     session = Session(domain)
     try:
         clock = session.add(RobotClock)
@@ -460,6 +463,8 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--runs", type=int, default=1, help="fleet: runs of each robot count")
     parser.add_argument("--period", type=float, metavar="SECONDS",
                         help="fleet: robots in realtime mode, a slice every SECONDS")  # fmt: skip
+    parser.add_argument("--params", type=Path, action="append", default=[], metavar="FILE",
+                        help="a parameter file layered on every graph (repeatable)")  # fmt: skip
     parser.add_argument("--pong", action="store_true", help=argparse.SUPPRESS)
     args = parser.parse_args(argv)
     if args.pong:  # the baseline's second process
@@ -470,11 +475,11 @@ def main(argv: list[str] | None = None) -> int:
     args.out.parent.mkdir(parents=True, exist_ok=True)
     if args.fleet:
         marks = [args.learned * q // 4 for q in (1, 2, 3, 4)]
-        params, mode = [], "lockstep"
+        params, mode = list(args.params), "lockstep"
         if args.period:  # the robots as real ones run: a slice every period, whoever is late
             mode = f"realtime, a slice every {args.period} s"
-            params = [args.out.with_name("fleet_realtime.yaml")]
-            params[0].write_text(
+            params.append(args.out.with_name("fleet_realtime.yaml"))
+            params[-1].write_text(
                 "/**/freegait_sim:\n  ros__parameters:\n    mode: realtime\n"
                 f"    slice_period: {args.period}\n"
             )
@@ -498,7 +503,7 @@ def main(argv: list[str] | None = None) -> int:
         args.out.with_name("fleet.json").write_text(json.dumps(summaries, indent=2))
         return 0
     if args.soak:
-        report = soak(args.domain, args.soak, every=10_000)
+        report = soak(args.domain, args.soak, every=10_000, params=args.params)
         growth = {
             n: report["rss_kb_end"][n] / report["rss_kb_warm"][n] - 1 for n in report["rss_kb_end"]
         }
@@ -514,10 +519,10 @@ def main(argv: list[str] | None = None) -> int:
     results = {
         "ping-pong": pingpong(args.domain, args.seconds, args.warmup),
         "hand-coded graph (sim + gait)": graph_rate(
-            "graph.yaml", args.domain, args.seconds, args.warmup
+            "graph.yaml", args.domain, args.seconds, args.warmup, args.params
         ),
         "learning graph (sim + gait + learner)": graph_rate(
-            "graph_learning.yaml", args.domain, args.seconds, args.warmup
+            "graph_learning.yaml", args.domain, args.seconds, args.warmup, args.params
         ),
     }
     print("\n".join(table(results)))

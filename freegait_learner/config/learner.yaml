@@ -1,5 +1,7 @@
 # Parameters of the freegait_learner node, with the code's defaults; each comment says what the
-# parameter means, its unit and where the default comes from (paper, JAIR, or our choice).
+# parameter means, its unit and where the default comes from (paper, JAIR, or our choice). The
+# defaults are the configuration the README's results are measured with; learner_paper.yaml and
+# learner_jair.yaml, layered on top, give the paper's algorithm and JAIR's.
 /**/freegait_learner:
   ros__parameters:
     # Seed of rule creation (the gait node's seed drives the acting).
@@ -14,8 +16,8 @@
     learn: true
     # Namespaces of the robots to learn from, comma-separated (e.g. robot1,robot2); empty: the one robot in the node's namespace.
     robots: ""
-    # Discount factor gamma [1] (our choice: learning_curve --set gamma=0.9 learns less, docs/learner.md).
-    gamma: 0.5
+    # Discount factor gamma [1] (our choice, with n_step and average_values: what a departure from the tripod costs comes slices after it; 0.5, the paper preset's, was our first choice, docs/learner.md).
+    gamma: 0.9
     # Floor of the learning rate m = max(alpha, 1/(n+1)), n the rule's updates so far: an average until 1/(n+1) reaches alpha (SPEC's Venturini averaging; n rather than the confidence index i, which can drop) [1] (our choice: 0.05 before, docs/learner.md).
     alpha: 0.02
     # Maximum confidence beta < 1 [1] (JAIR's figure).
@@ -40,15 +42,15 @@
     tie_break: true
     # Create rules when the target falls outside the winner's interval q +- 2 eps (our choice; off: when the winner's error exceeds the empty rule's e, JAIR).
     create_on_miss: true
-    # Rewards in a target before it bootstraps: q* = c (r + gamma r' + ... + gamma^n v), a slice learned n - 1 slices after it ran (our switch, freegait_learner.returns; 1: the paper's one-step target).
-    n_step: 1
-    # The target scaled by c = 1 - gamma: values about a reward's size [m per slice] whatever gamma and n_step, and the bootstrapped value damped to (1 - gamma) gamma^n (our switch, freegait_learner.returns; off: discounted sums, the paper's).
-    average_values: false
-    # Slices learned after which the learner consolidates what it knows: it acts greedily (no exploration), creates no rules, and each rule's q and e average all its updates (no learning-rate floor alpha) (our switch; 0: never, the paper's; docs/learner.md, "Online learning that stops paying").
-    consolidate: 0
+    # Rewards in a target before it bootstraps: q* = c (r + gamma r' + ... + gamma^n v), a slice learned n - 1 slices after it ran (our switch, freegait_learner.returns; 1: the paper's one-step target, the paper preset).
+    n_step: 3
+    # The target scaled by c = 1 - gamma: values about a reward's size [m per slice] whatever gamma and n_step, and the bootstrapped value damped to (1 - gamma) gamma^n (our switch, freegait_learner.returns; off: discounted sums, the paper's and the paper preset's).
+    average_values: true
+    # Slices learned after which the learner consolidates what it knows: it acts greedily (no exploration), creates no rules, and each rule's q and e average all its updates (no learning-rate floor alpha) (our switch, a quarter of the README's budget of 20000 slices; 0: never, the paper's and the paper preset's; docs/learner.md, "Online learning that stops paying").
+    consolidate: 5000
     # Once consolidating, each action is valued by the lowest q among its this many most relevant rules (the empty rule where it has fewer), not by its winner's alone: a rule fitted on a wider view is overruled by one that knows the situation better (our switch; 0 or 1: the winner's, the paper's; docs/learner.md, "Online learning that stops paying").
     pessimism: 0
-    # Once consolidating, the greedy choice is among the actions the rules have experience of: an action's support is the most updates of an active rule that singles it out among the situation's actions (its command sets every leg that can move), and an action whose support is below this fraction of the best-supported action's is not a candidate (every action is where no rule singles one out) (our switch, as batch-constrained offline RL keeps to the actions of its data; 0: every action, the paper's; docs/learner.md, "Online learning that stops paying").
-    support: 0.0
+    # Once consolidating, the greedy choice is among the actions the rules have experience of: an action's support is the most updates of an active rule that singles it out among the situation's actions (its command sets every leg that can move), and an action whose support is below this fraction of the best-supported action's is not a candidate (every action is where no rule singles one out) (our switch, as batch-constrained offline RL keeps to the actions of its data; 0: every action, the paper's and the paper preset's; docs/learner.md, "Keeping to what the rules know").
+    support: 0.1
     # The situation's features: paper, the paper's 12 bits; margins, those and two bits per leg on its rear margin, below 10 mm and below 25 mm (24 bits, beyond the paper; docs/learner.md).
     features: paper

@@ -17,7 +17,16 @@ import sys
 import time
 from collections.abc import Callable
 
-from freegait_learner.experiment import LEARNERS, SCENARIOS, agent_params, learn, make_robot, run
+from freegait_learner.experiment import (
+    LEARNERS,
+    SCENARIOS,
+    add_agent_arguments,
+    agents_of,
+    changed,
+    learn,
+    make_robot,
+    run,
+)
 from freegait_learner.partial_rules import FEATURES, PartialRuleLearner, RuleSet
 
 
@@ -52,16 +61,18 @@ def measure(
     repeats: int,
     seed: int,
     body: tuple[int, int],
-    **overrides,
+    agents: dict[str, dict] | None = None,
 ) -> list[dict]:
     """One row per gait (each learner on each feature set): ``name``, ``seconds`` per slice,
     ``rules``, ``bytes`` (None for ccn); the last, ccn on the MuJoCo body over ``body`` =
-    (slices, warm-up). ``overrides``: agent parameters (``experiment.agent_params``)."""
+    (slices, warm-up). ``agents``: each learner's parameters other than its defaults
+    (``experiment.agents_of``)."""
+    agents = agents or {}
     scenario = SCENARIOS["headings"]
     seconds, _ = per_slice(lambda n: run("ccn", scenario, seed, n), slices, warmup, repeats)
     rows = [{"name": "ccn (hand-coded)", "seconds": seconds, "rules": None, "bytes": None}]
     for agent, kind in ((a, k) for a in LEARNERS for k in FEATURES):
-        params = agent_params(agent, overrides) | {"features": kind}
+        params = agents.get(agent, {}) | {"features": kind}
         seconds, result = per_slice(
             lambda n, agent=agent, params=params: learn(agent, scenario, seed, n, **params),
             slices,
@@ -110,15 +121,17 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument(
         "--period", type=float, default=0.1, help="realtime slice period (sim slice_period) [s]"
     )
+    add_agent_arguments(parser)
     args = parser.parse_args(argv)
     if not 0 < args.warmup < args.slices:
         parser.error("need 0 < --warmup < --slices")
     if not 0 < args.body_warmup < args.body_slices:
         parser.error("need 0 < --body-warmup < --body-slices")
-    rows = measure(
-        args.slices, args.warmup, args.repeats, args.seed, (args.body_slices, args.body_warmup)
-    )
-    print(f"slices {args.warmup}..{args.slices - 1}, seed {args.seed}, best of {args.repeats}")
+    agents = agents_of(parser, args, list(LEARNERS))
+    body = (args.body_slices, args.body_warmup)
+    rows = measure(args.slices, args.warmup, args.repeats, args.seed, body, agents)
+    print(f"slices {args.warmup}..{args.slices - 1}, seed {args.seed}, best of {args.repeats}, "
+          f"the learners' defaults except: {changed(args)}")  # fmt: skip
     print("\n".join(table(rows, args.period)))
     return 0
 

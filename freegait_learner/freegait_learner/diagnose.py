@@ -46,8 +46,9 @@ from freegait_gait.rules import ccn, relations
 from freegait_gait.strategies import Decision
 from freegait_learner.experiment import (
     LEARNERS,
-    agent_override,
-    agent_params,
+    add_agent_arguments,
+    agents_of,
+    changed,
     fork_advance,
     learn,
     run,
@@ -382,7 +383,7 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--first-seed", type=int, default=0)
     parser.add_argument("--slices", type=int, default=20000)
     parser.add_argument("--agents", nargs="+", default=list(LEARNERS), choices=list(LEARNERS))
-    parser.add_argument("--set", action="append", default=[], metavar="NAME=VALUE")
+    add_agent_arguments(parser)
     parser.add_argument("--workspace-shape", choices=["ellipse", "disc"])
     parser.add_argument(
         "--greedy-from", type=int, metavar="SLICE", help="act greedily from this slice on"
@@ -396,10 +397,7 @@ def main(argv: list[str] | None = None) -> int:
     )
     parser.add_argument("--jobs", type=int, default=2, help="processes")
     args = parser.parse_args(argv)
-    try:
-        overrides = dict(agent_override(text) for text in args.set)
-    except ValueError as err:
-        parser.error(str(err))
+    agents = agents_of(parser, args, args.agents)
     greedy_from = args.greedy_from
     if greedy_from is None and args.tripod_until:
         greedy_from = args.tripod_until
@@ -407,7 +405,7 @@ def main(argv: list[str] | None = None) -> int:
     params = scenario_params("headings", args.workspace_shape)
     seeds = range(args.first_seed, args.first_seed + args.seeds)
     jobs = [
-        (agent, params, seed, args.slices, agent_params(agent, overrides), acting)
+        (agent, params, seed, args.slices, agents[agent], acting)
         for agent in args.agents
         for seed in seeds
     ]
@@ -419,7 +417,7 @@ def main(argv: list[str] | None = None) -> int:
     print(
         f"headings scenario, {params.workspace_shape} workspaces, seeds {seeds.start}-"
         f"{seeds.stop - 1}, {args.slices} slices, agents' defaults except: "
-        f"{', '.join(args.set) or 'none'}; acting: {acting}\n"
+        f"{changed(args)}; acting: {acting}\n"
     )
     print("\n".join(table(results)))
     return 0

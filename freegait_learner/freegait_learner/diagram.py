@@ -13,7 +13,15 @@ import sys
 
 import numpy as np
 
-from freegait_learner.experiment import SCENARIOS, Trace, learn, run, scenario_params
+from freegait_learner.experiment import (
+    SCENARIOS,
+    Trace,
+    add_agent_arguments,
+    agents_of,
+    learn,
+    run,
+    scenario_params,
+)
 from freegait_learner.learned import Greedy
 from freegait_msgs.robot import LEGS
 from freegait_sim.hexapod import HexapodParams
@@ -110,8 +118,10 @@ def main(argv: list[str] | None = None) -> int:
         choices=["ellipse", "disc"],
         help="workspace model (default: the sim's, ellipse)",
     )
+    add_agent_arguments(parser)
     parser.add_argument("--out", default="step_diagram.png")
     args = parser.parse_args(argv)
+    switches = agents_of(parser, args, ["partial_rules"])["partial_rules"]
     params = scenario_params(args.scenario, args.workspace_shape)
     offsets = fig2_offsets(params) if args.posture == "fig2" else None
     traces = {}
@@ -120,7 +130,7 @@ def main(argv: list[str] | None = None) -> int:
         if name == "learned":
             trained = learn(
                 "partial_rules", params, args.seed, args.episodes * args.slices, offsets,
-                episode=args.slices,
+                episode=args.slices, **switches,
             )  # fmt: skip
             strategy = Greedy(trained.learner)
         traces[name] = run(strategy, params, args.seed, args.slices + 1, offsets)

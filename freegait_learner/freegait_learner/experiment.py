@@ -7,6 +7,7 @@ Pure Python + numpy (no ROS): the same loop the nodes run over topics, without t
 
 from __future__ import annotations
 
+import argparse
 import copy
 from dataclasses import asdict, dataclass, fields, replace
 
@@ -18,6 +19,7 @@ from freegait_gait.strategies import STRATEGIES, Decision
 from freegait_learner.partial_rules import (
     ACTIONS,
     FEATURES,
+    PRESETS,
     PartialRuleLearner,
     PartialRuleParams,
     up_list,
@@ -210,10 +212,49 @@ def agent_override(text: str) -> tuple[str, int | float | bool]:
         raise ValueError(f"--set {text!r}: {name} takes a {types[name].__name__}") from None
 
 
-def agent_params(agent: str, overrides: dict[str, int | float]) -> dict[str, int | float]:
-    """The overrides that ``agent`` has."""
+def agent_params(
+    agent: str, overrides: dict[str, int | float], preset: str | None = None
+) -> dict[str, int | float]:
+    """The overrides that ``agent`` has, on top of the partial-rule learner's ``preset``
+    (``PRESETS``; the other agents have none)."""
     names = {f.name for f in fields(LEARNERS[agent][1])}
-    return {k: v for k, v in overrides.items() if k in names}
+    base = PRESETS[preset] if preset is not None and agent == "partial_rules" else {}
+    return base | {k: v for k, v in overrides.items() if k in names}
+
+
+def add_agent_arguments(parser: argparse.ArgumentParser) -> None:
+    """A study's options for its agents' parameters: ``--preset`` and ``--set``."""
+    parser.add_argument(
+        "--preset",
+        choices=sorted(PRESETS),
+        help="the partial-rule learner's parameters of a preset (partial_rules.PRESETS: paper, "
+        "the paper's algorithm; jair, JAIR's), the --set's on top; default: the defaults",
+    )
+    parser.add_argument(
+        "--set",
+        action="append",
+        default=[],
+        metavar="NAME=VALUE",
+        help="a parameter of the agents that have it (repeatable), e.g. gamma=0.9 or mu=2000",
+    )
+
+
+def agents_of(
+    parser: argparse.ArgumentParser, args: argparse.Namespace, agents: list[str]
+) -> dict[str, dict[str, int | float]]:
+    """Each agent's parameters from ``add_agent_arguments``'s options (``parser.error`` on a
+    bad ``--set``)."""
+    try:
+        overrides = dict(agent_override(text) for text in args.set)
+    except ValueError as err:
+        parser.error(str(err))
+    return {agent: agent_params(agent, overrides, args.preset) for agent in agents}
+
+
+def changed(args: argparse.Namespace) -> str:
+    """What ``add_agent_arguments``'s options change from the agents' defaults, in words."""
+    parts = ([f"preset {args.preset}"] if args.preset else []) + args.set
+    return ", ".join(parts) or "none"
 
 
 @dataclass

@@ -24,7 +24,13 @@ from itertools import product
 
 import numpy as np
 
-from freegait_learner.experiment import learn, scenario_params
+from freegait_learner.experiment import (
+    add_agent_arguments,
+    agents_of,
+    changed,
+    learn,
+    scenario_params,
+)
 from freegait_learner.learning_curve import first_reach, moving
 from freegait_learner.partial_rules import evaluate
 
@@ -45,11 +51,11 @@ class HeldRules:
 
 def _run(job) -> tuple[int | None, float]:
     """Slices until the level (None: never) and the advance over the last quarter [m]."""
-    robots, every, seed, slices, window, level = job
+    robots, every, seed, slices, window, level, switches = job
     behaviour = None if every == 1 else HeldRules(every)
     rewards = learn(
         "partial_rules", scenario_params("headings"), seed, slices, robots=robots,
-        behaviour=behaviour,
+        behaviour=behaviour, **switches,
     ).rewards  # fmt: skip
     reached = first_reach(moving(rewards, window), level)
     return (None if reached is None else reached + window), float(rewards[-slices // 4 :].mean())
@@ -82,17 +88,20 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--window", type=int, default=1000)
     parser.add_argument("--level", type=float, default=25.0, help="[mm/slice]")
     parser.add_argument("--workers", type=int, default=2)
+    add_agent_arguments(parser)
     args = parser.parse_args(argv)
+    switches = agents_of(parser, args, ["partial_rules"])["partial_rules"]
     if min(args.robots) < 1 or min(args.rules_every) < 1:
         parser.error("--robots and --rules-every take numbers from 1")
     cases = list(product(args.robots, args.rules_every))
-    jobs = [(n, every, 100 * i, args.slices, args.window, args.level / 1000)
+    jobs = [(n, every, 100 * i, args.slices, args.window, args.level / 1000, switches)
             for (n, every), i in product(cases, range(args.seeds))]  # fmt: skip
     with ProcessPoolExecutor(args.workers) as pool:
         runs = list(pool.map(_run, jobs))
     results = {case: runs[k * args.seeds : (k + 1) * args.seeds] for k, case in enumerate(cases)}
     print(f"one learner, n robots in lockstep, random headings, {args.slices} slices of the fleet, "
-          f"moving mean over {args.window}, {args.seeds} seeds\n")  # fmt: skip
+          f"moving mean over {args.window}, {args.seeds} seeds, the learner's defaults except: "
+          f"{changed(args)}\n")  # fmt: skip
     print("\n".join(table(results, args.level / 1000)))
     return 0
 

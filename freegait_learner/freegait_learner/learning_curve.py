@@ -26,8 +26,9 @@ from freegait_learner.compare import measure
 from freegait_learner.experiment import (
     LEARNERS,
     ROBOTS,
-    agent_override,
-    agent_params,
+    add_agent_arguments,
+    agents_of,
+    changed,
     learn,
     make_robot,
     run,
@@ -57,7 +58,7 @@ def _learn(job):
     agent, scenario, seed, slices, overrides, save, robot = job
     trained = learn(agent, scenario, seed, slices, robot=robot, **overrides)
     if save:
-        rulefile.save(trained.learner.rules, save)
+        rulefile.save(trained.learner.rules, save, trained.learner.params)
     body = make_robot(robot, scenario)
     deployed = run(Greedy(trained.learner), scenario, seed + UNSEEN, slices // 4, hexapod=body)
     return trained.rewards, trained.blocked[-slices // 4 :].mean(), deployed.advance.mean()
@@ -113,13 +114,7 @@ def main(argv: list[str] | None = None) -> int:
         choices=["ellipse", "disc"],
         help="workspace model (default: the sim's, ellipse)",
     )
-    parser.add_argument(
-        "--set",
-        action="append",
-        default=[],
-        metavar="NAME=VALUE",
-        help="a parameter of the agents that have it (repeatable), e.g. gamma=0.9 or mu=2000",
-    )
+    add_agent_arguments(parser)
     parser.add_argument("--out", default="learning_curve.png")
     parser.add_argument(
         "--save-rules",
@@ -138,12 +133,9 @@ def main(argv: list[str] | None = None) -> int:
         parser.error("the lookahead runs on the kinematic model only: --lookahead-slices 0")
     seeds = range(args.first_seed, args.first_seed + args.seeds)
     scenario = scenario_params("headings", args.workspace_shape)
-    try:
-        overrides = dict(agent_override(text) for text in args.set)
-    except ValueError as err:
-        parser.error(str(err))
+    agents = agents_of(parser, args, args.agents)
     jobs = [
-        (agent, scenario, seed, args.slices, agent_params(agent, overrides),
+        (agent, scenario, seed, args.slices, agents[agent],
          args.save_rules if agent == "partial_rules" and seed == seeds.start else None,
          args.robot)
         for agent, seed in product(args.agents, seeds)
@@ -167,11 +159,10 @@ def main(argv: list[str] | None = None) -> int:
             "lookahead", scenario, seeds, args.lookahead_slices, args.jobs
         )["advance"]
     quarter = slice(-(args.slices // 4), None)
-    changed = ", ".join(args.set) or "none"
     print(f"headings scenario on the {args.robot} robot, {scenario.workspace_shape} workspaces, "
           f"seeds {seeds.start}-"
           f"{seeds.stop - 1} x {args.slices} slices, window {args.window}, agents' defaults "
-          f"except: {changed}\n")  # fmt: skip
+          f"except: {changed(args)}\n")  # fmt: skip
     print("| strategy | advance, last quarter [mm/slice] | blocked slices, last quarter "
           "| deployed on unseen robots [mm/slice] | first slice at basic's level | "
           "first slice at ccn's level |")  # fmt: skip

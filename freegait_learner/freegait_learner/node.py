@@ -20,7 +20,7 @@ from __future__ import annotations
 
 import sys
 from collections import deque
-from dataclasses import dataclass
+from dataclasses import asdict, dataclass
 from pathlib import Path
 
 import numpy as np
@@ -237,10 +237,15 @@ class LearnerNode(Node):
         exists = bool(path) and Path(path).exists()
         if not self.config.learn and not exists:
             raise ValueError(f"learn is false: rules_file must name an existing file, got {path!r}")
-        if exists:
-            self.get_logger().info(f"resuming from {path}")
-            return PartialRuleLearner(self.params, rulefile.load(path))
-        return PartialRuleLearner(self.params)
+        if not exists:
+            return PartialRuleLearner(self.params)
+        saved = rulefile.load(path)
+        self.get_logger().info(f"resuming from {path}")
+        mine, theirs = asdict(self.params), asdict(saved.params)
+        differ = [f"{k} {theirs[k]} (here {v})" for k, v in mine.items() if theirs[k] != v]
+        if differ:
+            self.get_logger().warn(f"{path} was learned with other parameters: {', '.join(differ)}")
+        return PartialRuleLearner(self.params, saved.rules)
 
     @property
     def next(self) -> int | None:
@@ -337,7 +342,7 @@ class LearnerNode(Node):
         return lr.updated_ids + lr.created_ids, lr.removed_ids
 
     def save(self) -> None:
-        rulefile.save(self.learner.rules, self.config.rules_file)
+        rulefile.save(self.learner.rules, self.config.rules_file, self.params)
         self.saved = self.count
 
     def every_second(self) -> None:

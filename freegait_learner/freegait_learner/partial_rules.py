@@ -31,14 +31,16 @@ ACTIONS = np.array(STABLE_UP_MASKS, dtype=np.int64)
 
 @dataclass(frozen=True)
 class PartialRuleParams:
-    """Parameters of the learner; each ``doc`` says where the default comes from. The switches
-    (``descend`` to ``create_on_miss``) are our changes to JAIR's algorithm, each on by default;
-    off, that part is JAIR's (docs/learner.md, "The learner, measured")."""
+    """Parameters of the learner; each ``doc`` says where the default comes from. The defaults
+    are the configuration the README's results are measured with. The switches (``descend`` to
+    ``support``) are our changes to JAIR's algorithm, each on by default; off, that part is
+    JAIR's (docs/learner.md, "The learner, measured"). ``PRESETS`` has the paper's algorithm."""
 
     gamma: float = param(
-        0.5,
-        "Discount factor gamma [1] (our choice: learning_curve --set gamma=0.9 learns less, "
-        "docs/learner.md).",
+        0.9,
+        "Discount factor gamma [1] (our choice, with n_step and average_values: what a "
+        "departure from the tripod costs comes slices after it; 0.5, the paper preset's, was our "
+        "first choice, docs/learner.md).",
     )
     alpha: float = param(
         0.02,
@@ -94,22 +96,23 @@ class PartialRuleParams:
         "choice; off: when the winner's error exceeds the empty rule's e, JAIR).",
     )
     n_step: int = param(
-        1,
+        3,
         "Rewards in a target before it bootstraps: q* = c (r + gamma r' + ... + gamma^n v), a "
         "slice learned n - 1 slices after it ran (our switch, freegait_learner.returns; 1: the "
-        "paper's one-step target).",
+        "paper's one-step target, the paper preset).",
     )
     average_values: bool = param(
-        False,
+        True,
         "The target scaled by c = 1 - gamma: values about a reward's size [m per slice] whatever "
         "gamma and n_step, and the bootstrapped value damped to (1 - gamma) gamma^n (our switch, "
-        "freegait_learner.returns; off: discounted sums, the paper's).",
+        "freegait_learner.returns; off: discounted sums, the paper's and the paper preset's).",
     )
     consolidate: int = param(
-        0,
+        5000,
         "Slices learned after which the learner consolidates what it knows: it acts greedily "
         "(no exploration), creates no rules, and each rule's q and e average all its updates "
-        "(no learning-rate floor alpha) (our switch; 0: never, the paper's; docs/learner.md, "
+        "(no learning-rate floor alpha) (our switch, a quarter of the README's budget of 20000 "
+        "slices; 0: never, the paper's and the paper preset's; docs/learner.md, "
         '"Online learning that stops paying").',
     )
     pessimism: int = param(
@@ -121,15 +124,15 @@ class PartialRuleParams:
         'stops paying").',
     )
     support: float = param(
-        0.0,
+        0.1,
         "Once consolidating, the greedy choice is among the actions the rules have experience "
         "of: an action's support is the most updates of an active rule that singles it out "
         "among the situation's actions (its command sets every leg that can move), and an "
         "action whose support is below this fraction of the best-supported action's is not a "
         "candidate (every action is where no rule singles one out) (our switch, as "
         "batch-constrained offline RL keeps to the actions of its data; 0: every action, the "
-        "paper's; docs/learner.md, "
-        '"Online learning that stops paying").',
+        "paper's and the paper preset's; docs/learner.md, "
+        '"Keeping to what the rules know").',
     )
     features: str = param(
         "paper",
@@ -141,6 +144,23 @@ class PartialRuleParams:
     def __post_init__(self) -> None:
         check_features(self.features)
         check_support(self.support)
+
+
+PRESETS: dict[str, dict[str, int | float | bool]] = {
+    "paper": {"gamma": 0.5, "n_step": 1, "average_values": False, "consolidate": 0,
+              "support": 0.0},
+    "jair": {"gamma": 0.5, "n_step": 1, "average_values": False, "consolidate": 0,
+             "support": 0.0, "alpha": 0.05, "eta": 7.0, "mu": 1000, "descend": False,
+             "fading": False, "command_winners": False, "tie_break": False,
+             "create_on_miss": False},
+}  # fmt: skip
+"""The paper's algorithm, as parameters that differ from the defaults (docs/learner.md, "The
+learner, measured"). ``paper``: the paper's one-step target at gamma 0.5, learning and exploring
+throughout, with our other changes to JAIR's algorithm (``descend`` to ``create_on_miss``, mu,
+eta, alpha) as by default: the learner of the README's second row (our defaults until
+2026-12-22). ``jair``: every change of ours off, and JAIR's figure's eta with our first mu and
+alpha: the learner as it was before the diagnosis. The node's files:
+``config/learner_<name>.yaml``, a layer on top of ``config/learner.yaml``."""
 
 
 def features(lifted: Sequence[bool], rear_margin: Sequence[float]) -> int:

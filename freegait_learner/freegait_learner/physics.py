@@ -34,7 +34,7 @@ from freegait_gait.strategies import STRATEGIES, Decision
 from freegait_learner import rulefile
 from freegait_learner.experiment import SCENARIOS, make_robot, run
 from freegait_learner.learned import Greedy
-from freegait_learner.partial_rules import ACTIONS, PartialRuleLearner, PartialRuleParams, up_list
+from freegait_learner.partial_rules import ACTIONS, PartialRuleLearner, up_list
 
 
 class RandomStable:
@@ -57,8 +57,8 @@ def strategy_of(name: str, rules_file: str | None, seed: int):
         return RandomStable(seed)
     if name != "learned":
         return STRATEGIES[name]()
-    rules = rulefile.load(rules_file)
-    return Greedy(PartialRuleLearner(PartialRuleParams(features=rules.features), rules))
+    saved = rulefile.load(rules_file)
+    return Greedy(PartialRuleLearner(saved.params, saved.rules))
 
 
 def walk(

@@ -37,8 +37,6 @@ from freegait_learner.experiment import fork_advance, run, scenario_params
 from freegait_learner.learned import decision
 from freegait_learner.partial_rules import (
     ACTIONS,
-    PartialRuleParams,
-    RuleSet,
     evaluate,
     lifted_mask,
     situation,
@@ -135,7 +133,7 @@ def best_change(gains: np.ndarray) -> int | None:
     return best if mean[best] > 2.0 * se else None
 
 
-def search(args, pool: ProcessPoolExecutor, rules: RuleSet | None) -> dict[int, int]:
+def search(args, pool: ProcessPoolExecutor, saved: rulefile.RuleFile | None) -> dict[int, int]:
     seeds = range(args.first_seed, args.first_seed + args.seeds)
     changes: dict[int, int] = {}
     for round_ in range(1, args.rounds + 1):
@@ -190,8 +188,8 @@ def search(args, pool: ProcessPoolExecutor, rules: RuleSet | None) -> dict[int, 
             f"{differences.sum(axis=1).std(ddof=1):.1f}), positive at "
             f"{100 * np.mean(differences.sum(axis=1) > 0):.0f} % of them; weighted γ^k: {worth}"
         )
-        if rules is not None:
-            params = PartialRuleParams()
+        if saved is not None:
+            rules, params = saved.rules, saved.params
             q = rules.q[winners(rules, s, params)] * 1000.0
             prefer = evaluate(rules, s, params, None, explore=False).action  # ties broken
             print(
@@ -232,13 +230,14 @@ def main(argv: list[str] | None = None) -> int:
     )
     args = parser.parse_args(argv)
     try:
-        rules = None if args.rules is None else rulefile.load(args.rules)
+        saved = None if args.rules is None else rulefile.load(args.rules)
     except rulefile.RuleFileError as exc:
         parser.error(str(exc))
-    if rules is not None and rules.features != "paper":
-        parser.error(f"{args.rules}: rules of the {rules.features!r} features, not the paper's")
+    if saved is not None and saved.rules.features != "paper":
+        features = saved.rules.features
+        parser.error(f"{args.rules}: rules of the {features!r} features, not the paper's")
     with ProcessPoolExecutor(args.jobs) as pool:
-        changes = search(args, pool, rules)
+        changes = search(args, pool, saved)
         check(args, changes, pool)
     return 0
 

@@ -5,7 +5,9 @@ than 6 -> leg 2 down: q ± e (n updates)"). Saving is atomic (a temporary file i
 then a rename), so a crash never leaves half a file; loading checks every field and says what is
 wrong with a file instead of failing later. A file names the feature set its rules were learned on
 (``features``; a file without it is of the paper's); a learner on another set refuses the rules
-(``PartialRuleLearner``).
+(``PartialRuleLearner``). It records the configuration they were learned with (``learner``: every
+``PartialRuleParams`` field), which a tool acting on the rules evaluates them with; a file saved
+before the key has the defaults.
 """
 
 from __future__ import annotations
@@ -14,12 +16,13 @@ import json
 import math
 import os
 import tempfile
+from dataclasses import asdict, dataclass, fields
 from pathlib import Path
 
 import numpy as np
 import yaml
 
-from freegait_learner.partial_rules import RuleSet, describe
+from freegait_learner.partial_rules import PartialRuleParams, RuleSet, describe
 from freegait_msgs.checks import FEATURE_BITS
 
 FORMAT = "freegait-rules/1"
@@ -31,11 +34,20 @@ class RuleFileError(ValueError):
     """A rule file that cannot be read or does not hold a valid rule set."""
 
 
-def to_dict(rules: RuleSet) -> dict:
-    """The rule set as plain data."""
+@dataclass(frozen=True)
+class RuleFile:
+    """What a rule file holds: the rules, and the learner's parameters they were learned with."""
+
+    rules: RuleSet
+    params: PartialRuleParams
+
+
+def to_dict(rules: RuleSet, params: PartialRuleParams) -> dict:
+    """The rule set, learned with ``params``, as plain data."""
     return {
         "format": FORMAT,
         "features": rules.features,
+        "learner": asdict(params),
         "n_initial": rules.n_initial,
         "next_id": rules.next_id,
         "rules": [
@@ -56,8 +68,30 @@ def to_dict(rules: RuleSet) -> dict:
     }
 
 
-def from_dict(data, source: str = "rule set") -> RuleSet:
-    """Plain data -> rule set, checked. Raises ``RuleFileError`` naming the first problem."""
+def _params(data: dict, features: str, source: str) -> PartialRuleParams:
+    """The learner's parameters of a rule file's data, checked (a file without them: the
+    defaults on its features)."""
+    given = data.get("learner", {"features": features})
+    if not isinstance(given, dict):
+        raise RuleFileError(f"{source}: learner must be a mapping of parameters")
+    types = {f.name: type(f.default) for f in fields(PartialRuleParams)}
+    for name, value in given.items():
+        kind = types.get(name)
+        number = kind is float and type(value) in (int, float) and math.isfinite(value)
+        if not (number or (kind is not float and type(value) is kind)):
+            raise RuleFileError(f"{source}: learner parameter {name}: {value!r} is not valid")
+    try:
+        params = PartialRuleParams(**given)
+    except ValueError as exc:
+        raise RuleFileError(f"{source}: learner parameters: {exc}") from exc
+    if params.features != features:
+        raise RuleFileError(f"{source}: learner features {params.features!r}, rules {features!r}")
+    return params
+
+
+def from_dict(data, source: str = "rule set") -> RuleFile:
+    """Plain data -> rule set and parameters, checked. Raises ``RuleFileError`` naming the first
+    problem."""
     if not isinstance(data, dict) or data.get("format") != FORMAT:
         raise RuleFileError(f"{source}: not a {FORMAT} rule set")
     features = data.get("features", "paper")  # files saved before the key are the paper's
@@ -96,13 +130,15 @@ def from_dict(data, source: str = "rule set") -> RuleSet:
         raise RuleFileError(f"{source}: inconsistent n_initial or duplicate ids")
     if next_id <= max(cols["id"]):
         raise RuleFileError(f"{source}: next_id {next_id} not above every id")
+    params = _params(data, features, source)
     ints = {name: np.array(cols[name], dtype=np.int64) for name in _INT_FIELDS}
-    return RuleSet(
+    rules = RuleSet(
         view_mask=ints["view_mask"], view_values=ints["view_values"],
         command_mask=ints["command_mask"], command_values=ints["command_values"],
         q=np.array(cols["q"]), e=np.array(cols["e"]), i=ints["i"], updates=ints["updates"],
         ids=ints["id"], n_initial=n_initial, next_id=next_id, features=features,
     )  # fmt: skip
+    return RuleFile(rules, params)
 
 
 def _is_json(path: Path) -> bool:
@@ -113,10 +149,11 @@ def _is_json(path: Path) -> bool:
     raise RuleFileError(f"{path}: use a .yaml, .yml or .json file name")
 
 
-def save(rules: RuleSet, path: str | os.PathLike) -> None:
-    """Write ``rules`` to ``path`` atomically (YAML or JSON by the suffix)."""
+def save(rules: RuleSet, path: str | os.PathLike, params: PartialRuleParams) -> None:
+    """Write ``rules``, learned with ``params``, to ``path`` atomically (YAML or JSON by the
+    suffix)."""
     path = Path(path)
-    data = to_dict(rules)
+    data = to_dict(rules, params)
     as_json = _is_json(path)
     fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
     try:
@@ -133,8 +170,9 @@ def save(rules: RuleSet, path: str | os.PathLike) -> None:
         raise
 
 
-def load(path: str | os.PathLike) -> RuleSet:
-    """Read a rule set saved by ``save``. Raises ``RuleFileError`` with the reason."""
+def load(path: str | os.PathLike) -> RuleFile:
+    """Read a rule set and its parameters saved by ``save``. Raises ``RuleFileError`` with the
+    reason."""
     path = Path(path)
     as_json = _is_json(path)
     try:

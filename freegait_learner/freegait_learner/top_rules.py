@@ -8,7 +8,7 @@ import sys
 import numpy as np
 
 from freegait_learner import rulefile
-from freegait_learner.partial_rules import PartialRuleParams, describe
+from freegait_learner.partial_rules import describe
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -17,11 +17,12 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("-n", type=int, default=20, help="how many rules")
     args = parser.parse_args(argv)
     try:
-        rules = rulefile.load(args.rules_file)
+        saved = rulefile.load(args.rules_file)
     except rulefile.RuleFileError as exc:
         print(f"top_rules: {exc}", file=sys.stderr)
         return 1
-    relevance = 1.0 / (1.0 + rules.blended_error(PartialRuleParams()))
+    rules = saved.rules
+    relevance = 1.0 / (1.0 + rules.blended_error(saved.params))
     order = np.lexsort((-rules.updates, -relevance))[: args.n]
     print(f"{len(rules)} rules; the {len(order)} most relevant:")
     for k in order:

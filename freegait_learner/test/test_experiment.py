@@ -12,7 +12,7 @@ from freegait_learner.diagram import fig2_offsets
 from freegait_learner.diagram import main as diagram_main
 from freegait_learner.experiment import SCENARIOS, Trace, learn, run
 from freegait_learner.learned import Greedy
-from freegait_learner.partial_rules import ACTIONS, PartialRuleLearner, PartialRuleParams
+from freegait_learner.partial_rules import ACTIONS, PRESETS, PartialRuleLearner, PartialRuleParams
 from freegait_msgs.robot import is_stable
 from freegait_sim.hexapod import Hexapod
 
@@ -28,21 +28,41 @@ def test_fig2_posture_basic_steps_3_and_6_first():
     ]  # fmt: skip
 
 
-@pytest.mark.parametrize("seed", range(5))
-def test_learning_from_the_fig2_posture_beats_basic(seed):
-    # Learning smoke test on the core, a small budget: 1000 episodes of 6 slices from the posture
-    # of Fig. 2 (6000 slices). Run on the winners' q, the rules then advance more than basic in
-    # those 6 slices, and they start, as the paper's learned gait does, by stepping legs 2, 3, 6.
+def learn_fig2(seed: int, **switches):
+    """Learning from the posture of Fig. 2, a small budget: 1000 episodes of 6 slices (6000
+    slices), as step_diagram does; the learning run, and the rules run on the winners' q against
+    basic from the posture: (run, learned trace, basic's advance [m])."""
     params, slices = SCENARIOS["straight"], 6
     fig2 = fig2_offsets(params)
     basic = run("basic", params, seed, slices, fig2).advance.sum()
-    trained = learn("partial_rules", params, seed, 1000 * slices, fig2, episode=slices)
-    learned = run(Greedy(trained.learner), params, seed, slices, fig2)
+    trained = learn("partial_rules", params, seed, 1000 * slices, fig2, episode=slices, **switches)
+    return trained, run(Greedy(trained.learner), params, seed, slices, fig2), basic
+
+
+@pytest.mark.parametrize("seed", range(5))
+def test_learning_from_the_fig2_posture_beats_basic(seed):
+    # Learning smoke test on the core, with the paper's algorithm: run on the winners' q, the
+    # rules advance more than basic in those 6 slices, and they start, as the paper's learned
+    # gait does, by stepping legs 2, 3, 6.
+    trained, learned, basic = learn_fig2(seed, **PRESETS["paper"])
     assert learned.advance.sum() > basic + 0.02
     assert [i + 1 for i in np.flatnonzero(learned.up[0])] == [2, 3, 6]
     # every episode restarts from the posture: stepping 2, 3, 6 first always advances the same
-    starts = trained.actions[::slices] == 0b100110
-    assert starts.sum() > 100 and np.ptp(trained.rewards[::slices][starts]) == 0
+    starts = trained.actions[::6] == 0b100110
+    assert starts.sum() > 100 and np.ptp(trained.rewards[::6][starts]) == 0
+
+
+def test_the_defaults_learn_the_fig2_transition_on_most_seeds():
+    # The defaults' targets are made for the long runs of the random-heading scenario; on these
+    # 6-slice episodes they learn the transition on 18 of seeds 0-19 (docs/learner.md, Fig. 2),
+    # here on 4 of seeds 0-4, each of those stepping 2, 3, 6 first.
+    good = 0
+    for seed in range(5):
+        _, learned, basic = learn_fig2(seed)
+        if learned.advance.sum() > basic + 0.02:
+            good += 1
+            assert [i + 1 for i in np.flatnonzero(learned.up[0])] == [2, 3, 6]
+    assert good >= 4
 
 
 def test_trace_is_consistent_with_the_body_motion():
@@ -118,21 +138,25 @@ def test_learning_curve_table_comes_from_the_runs(tmp_path, capsys):
     args = ["--agents", "partial_rules", "--seeds", "2", "--slices", "400", "--window", "100"]
     args += ["--lookahead-slices", "0"]
     out, saved = tmp_path / "curve.png", tmp_path / "rules.json"
-    assert curve_main([*args, "--set", "mu=60", "--set", "gamma=0.9", "--out", str(out),
-                       "--save-rules", str(saved)]) == 0  # fmt: skip
+    # the paper preset, with --set's on top of it (its gamma 0.5 set to 0.9)
+    assert curve_main([*args, "--preset", "paper", "--set", "mu=60", "--set", "gamma=0.9",
+                       "--out", str(out), "--save-rules", str(saved)]) == 0  # fmt: skip
     printed = capsys.readouterr().out.splitlines()
+    assert "except: preset paper, mu=60, gamma=0.9" in printed[0]
     row = next(line for line in printed if "| partial_rules" in line)
     last, blocked, greedy = [], [], []
+    switches = PRESETS["paper"] | {"mu": 60, "gamma": 0.9}
     for s in range(2):
-        trained = learn("partial_rules", SCENARIOS["headings"], s, 400, mu=60, gamma=0.9)
+        trained = learn("partial_rules", SCENARIOS["headings"], s, 400, **switches)
         last.append(trained.rewards[-100:].mean() * 1000)
         blocked.append(trained.blocked[-100:].mean() * 100)
         test = run(Greedy(trained.learner), SCENARIOS["headings"], s + 1000, 100)
         greedy.append(test.advance.mean() * 1000)
         if s == 0:  # the first seed's final rules, as saved
             rules = rulefile.load(saved)
-            assert len(rules) == len(trained.learner.rules)
-            assert np.array_equal(rules.q, trained.learner.rules.q)
+            assert len(rules.rules) == len(trained.learner.rules)
+            assert np.array_equal(rules.rules.q, trained.learner.rules.q)
+            assert rules.params == trained.learner.params
     numbers = [float(x) for x in re.findall(r"\d+\.\d+", row)]
     expected = [np.mean(last), np.std(last), np.mean(blocked), np.mean(greedy), np.std(greedy)]
     assert numbers == pytest.approx(expected, abs=0.006) and "never" in row
@@ -146,9 +170,19 @@ def test_learning_curve_table_comes_from_the_runs(tmp_path, capsys):
         [diff.mean(), diff.std()], abs=0.006
     )
     assert out.read_bytes()[:4] == b"\x89PNG"
-    for bad in ("mu=0.5", "nonsense=1", "gamma"):
+    for bad in (["--set", "mu=0.5"], ["--set", "nonsense=1"], ["--set", "gamma"],
+                ["--preset", "fast"]):  # fmt: skip
         with pytest.raises(SystemExit):
-            curve_main([*args, "--set", bad, "--out", str(out)])
+            curve_main([*args, *bad, "--out", str(out)])
+
+
+def test_a_preset_is_the_partial_rules_and_the_sets_go_on_top_for_every_agent_that_has_them():
+    from freegait_learner.experiment import agent_params
+
+    sets = {"gamma": 0.8, "mu": 100}
+    assert agent_params("partial_rules", sets, "paper") == PRESETS["paper"] | sets
+    assert agent_params("q_learning", sets, "paper") == {"gamma": 0.8}  # no preset, no mu
+    assert agent_params("partial_rules", {}) == {}  # the defaults
 
 
 def test_the_time_per_slice_is_the_best_long_run_minus_the_best_short_one(monkeypatch):
@@ -170,7 +204,10 @@ def test_the_time_per_slice_is_the_best_long_run_minus_the_best_short_one(monkey
 def test_benchmark_rows_at_the_rule_cap():
     from freegait_learner import benchmark
 
-    rows = benchmark.measure(slices=1100, warmup=1000, repeats=1, seed=0, body=(6, 3), mu=400)
+    agents = {"partial_rules": {"mu": 400}}
+    rows = benchmark.measure(
+        slices=1100, warmup=1000, repeats=1, seed=0, body=(6, 3), agents=agents
+    )
     names = [f"{agent}, {kind} features" for agent in ("partial_rules", "q_learning")
              for kind in ("paper", "margins")]  # fmt: skip
     assert [r["name"] for r in rows] == ["ccn (hand-coded)", *names, "ccn on the MuJoCo body"]
@@ -322,7 +359,8 @@ def test_a_teacher_acts_while_the_learner_learns_then_the_learner_acts_greedily(
     taught = learn("partial_rules", params, 0, 300, behaviour=acting, mu=60)
     # the first 200 slices are the tripod's, slice for slice (on flat ground the parity tripod)
     assert np.array_equal(taught.rewards[:200], run("tripod", params, 0, 200).advance)
-    assert taught.learner.rules.updates[0] == 300  # it learned from every slice
+    wait = taught.learner.params.n_step - 1  # the last slices wait for their n-step targets
+    assert taught.learner.rules.updates[0] == 300 - wait  # it learned from every slice
     assert acting(250, taught.learner, 0, None) == taught.learner.greedy(0)  # no rng drawn
 
 
@@ -343,7 +381,8 @@ def test_the_harness_walks_and_learns_on_the_mujoco_body(capsys):
     assert all(s["slice_max_tilt_rad"] < 0.2 for s in body.status) and plan.status == [{}] * 12
     trained = learn("partial_rules", params, 2, 30, robot="mujoco", mu=100)
     assert len(trained.rewards) == 30 and np.all(trained.rewards >= 0)
-    assert trained.learner.rules.updates[0] == 30  # it learned from every slice on the body
+    wait = trained.learner.params.n_step - 1  # the last slices wait for their n-step targets
+    assert trained.learner.rules.updates[0] == 30 - wait  # it learned every slice on the body
     with pytest.raises(ValueError, match="robot must be one of"):
         make_robot("wooden", params)
     assert physics_main(["--seeds", "1", "--slices", "6", "--strategies", "tripod",
@@ -408,8 +447,9 @@ def test_gaits_acting_on_held_rules_act_on_the_rules_of_the_last_multiple():
         seen.append(int(held.rules.updates[0]))  # slices its rules had learned
         return action
 
-    learn("partial_rules", SCENARIOS["headings"], 0, 12, behaviour=watching)
-    assert seen == [0] * 5 + [5] * 5 + [10] * 2
+    learner = learn("partial_rules", SCENARIOS["headings"], 0, 12, behaviour=watching).learner
+    wait = learner.params.n_step - 1  # slice k's rules have learned the slices before k - wait
+    assert seen == [0] * 5 + [5 - wait] * 5 + [10 - wait] * 2
     lines = table({(4, 8): [(1200, 0.031), (None, 0.029), (900, 0.030)]}, 0.025)
     assert lines[2] == "| 4 | 8 | 1200 | 1200, never, 900 | 30.00 |"
 

@@ -9,6 +9,7 @@ from freegait_learner.experiment import SCENARIOS
 from freegait_learner.partial_rules import (
     ACTIONS,
     FEATURES,
+    PRESETS,
     PartialRuleLearner,
     PartialRuleParams,
     RuleSet,
@@ -40,8 +41,13 @@ def three_rules() -> RuleSet:
     )  # fmt: skip
 
 
+PAPER = PRESETS["paper"]
+"""The paper's one-step target (gamma 0.5, sums), learning throughout: what the tests worked out
+by hand on it take."""
+
+
 def test_statistics_update_by_hand():
-    params = PartialRuleParams(gamma=0.5, alpha=0.05, beta=0.8, eta=7, tau=0)
+    params = PartialRuleParams(**PAPER | {"alpha": 0.05, "eta": 7, "tau": 0})
     learner = PartialRuleLearner(params, three_rules())
     action = int(np.flatnonzero(ACTIONS == 0b000010)[0])  # leg 2 up
     learner.observe(situation=0b1, action=action)  # leg 1 lifted: all three rules active
@@ -81,7 +87,9 @@ def test_an_n_step_target_by_hand():
 
 
 def test_a_break_in_a_stream_drops_its_slices_not_yet_learned():
-    learner = PartialRuleLearner(PartialRuleParams(n_step=3, tau=0), three_rules())
+    learner = PartialRuleLearner(
+        PartialRuleParams(**PAPER | {"n_step": 3, "tau": 0}), three_rules()
+    )
     rng = np.random.default_rng(0)
     for stream, reward in [("a", 0.01), ("b", 0.02), ("a", 0.01), ("b", 0.02)]:
         learner.observe(situation=0b1, action=0)
@@ -107,7 +115,7 @@ def test_what_the_targets_estimate_along_a_run_by_hand():
 
 
 def test_target_inside_the_interval_raises_the_confidence_index():
-    params = PartialRuleParams(gamma=0.0, tau=0)
+    params = PartialRuleParams(**PAPER | {"gamma": 0.0, "tau": 0})
     learner = PartialRuleLearner(params, three_rules())
     action = int(np.flatnonzero(ACTIONS == 0)[0])  # nothing up: R2 (leg 2 up) not in accordance
     learner.observe(situation=0b1, action=action)
@@ -147,7 +155,7 @@ def test_creation_and_elimination_invariants():
 
 
 def test_a_consolidating_learner_creates_no_rule_and_averages_its_updates():
-    learner = PartialRuleLearner(PartialRuleParams(consolidate=200))
+    learner = PartialRuleLearner(PartialRuleParams(**PAPER | {"consolidate": 200}))
     created = [len(learner.created_ids) for learner in walk(learner, 400)]
     assert sum(created[:200]) > 50 and sum(created[200:]) == 0
     r = learner.rules
@@ -162,7 +170,7 @@ def test_a_consolidating_learner_creates_no_rule_and_averages_its_updates():
 
 
 def test_a_consolidating_learner_chooses_what_greedy_chooses():
-    learner = PartialRuleLearner(PartialRuleParams(consolidate=150))
+    learner = PartialRuleLearner(PartialRuleParams(**PAPER | {"consolidate": 150}))
     for _ in walk(learner, 150):  # walk learns in place
         pass
     rng = np.random.default_rng(5)
@@ -356,7 +364,7 @@ def test_support_keeps_the_greedy_choice_to_actions_the_rules_have_experience_of
     )  # fmt: skip
     tripod, leg1 = ACTIONS.tolist().index(0b011001), ACTIONS.tolist().index(0b1)
     for params, executed in (
-        (PartialRuleParams(consolidate=10), leg1),
+        (PartialRuleParams(consolidate=10, support=0.0), leg1),
         (PartialRuleParams(consolidate=11, support=0.1), leg1),
         (PartialRuleParams(consolidate=10, support=0.1), tripod),
         (PartialRuleParams(consolidate=10, support=0.01), leg1),
@@ -376,18 +384,38 @@ def test_support_keeps_the_greedy_choice_to_actions_the_rules_have_experience_of
             QLearningParams(support=bad)
 
 
-def test_rule_file_round_trip(tmp_path):
-    learner = PartialRuleLearner(PartialRuleParams(mu=80))
+def test_rule_file_round_trip_with_the_configuration_the_rules_were_learned_with(tmp_path):
+    params = PartialRuleParams(mu=80, **PRESETS["paper"])
+    learner = PartialRuleLearner(params)
     for _ in walk(learner, 200):
         pass
     for name in ("rules.yaml", "rules.json"):
-        rulefile.save(learner.rules, tmp_path / name)
+        rulefile.save(learner.rules, tmp_path / name, params)
         loaded = rulefile.load(tmp_path / name)
         for field in RuleSet.ARRAYS:
-            assert np.array_equal(getattr(loaded, field), getattr(learner.rules, field)), field
-        assert (loaded.n_initial, loaded.next_id) == (37, learner.rules.next_id)
+            assert np.array_equal(getattr(loaded.rules, field), getattr(learner.rules, field))
+        assert (loaded.rules.n_initial, loaded.rules.next_id) == (37, learner.rules.next_id)
+        assert loaded.params == params
     text = (tmp_path / "rules.yaml").read_text()
     assert describe(learner.rules, 40) in text
+    assert "n_step: 1" in text and "mu: 80" in text
+
+
+def test_a_rule_files_configuration_is_checked_and_a_file_before_it_has_the_defaults():
+    data = rulefile.to_dict(three_rules(), PartialRuleParams())
+    for name, bad, reason in [
+        ("gamma", float("nan"), "gamma: nan is not valid"),
+        ("n_step", "3", "n_step: '3' is not valid"),
+        ("descend", 1, "descend: 1 is not valid"),
+        ("speed", 1.0, "speed: 1.0 is not valid"),
+        ("support", 1.5, "support 1.5 out of"),
+        ("features", "margins", "learner features 'margins', rules 'paper'"),
+    ]:
+        broken = {**data, "learner": {**data["learner"], name: bad}}
+        with pytest.raises(rulefile.RuleFileError, match=reason):
+            rulefile.from_dict(broken)
+    del data["learner"]
+    assert rulefile.from_dict(data).params == PartialRuleParams()
 
 
 @pytest.mark.parametrize(
@@ -405,11 +433,11 @@ def test_corrupt_rule_files_raise_a_clear_error(tmp_path, content, reason):
 
 
 def test_bad_values_in_a_rule_file_are_refused(tmp_path):
-    data = rulefile.to_dict(three_rules())
+    data = rulefile.to_dict(three_rules(), PartialRuleParams())
     data["rules"][1]["q"] = float("nan")
     with pytest.raises(rulefile.RuleFileError, match="rule 1: q nan"):
         rulefile.from_dict(data)
-    data = rulefile.to_dict(three_rules())
+    data = rulefile.to_dict(three_rules(), PartialRuleParams())
     data["rules"][2]["command_mask"] = 64
     with pytest.raises(rulefile.RuleFileError, match="out of range"):
         rulefile.from_dict(data)
@@ -417,7 +445,7 @@ def test_bad_values_in_a_rule_file_are_refused(tmp_path):
 
 def test_a_failed_save_leaves_the_previous_file(tmp_path, monkeypatch):
     path = tmp_path / "rules.json"
-    rulefile.save(three_rules(), path)
+    rulefile.save(three_rules(), path, PartialRuleParams())
     before = path.read_text()
 
     def broken(*args, **kwargs):
@@ -425,7 +453,7 @@ def test_a_failed_save_leaves_the_previous_file(tmp_path, monkeypatch):
 
     monkeypatch.setattr(rulefile.json, "dump", broken)
     with pytest.raises(OSError, match="disk full"):
-        rulefile.save(RuleSet.initial(0.05), path)
+        rulefile.save(RuleSet.initial(0.05), path, PartialRuleParams())
     assert path.read_text() == before and list(tmp_path.iterdir()) == [path]
 
 
@@ -567,19 +595,20 @@ def test_rules_on_the_margins_features_are_kept_with_their_set_and_refused_by_an
     assert len(margin_rules) > 48  # more than the initial one-literal views: created on them
     assert "margin" in describe(learner.rules, int(margin_rules[-1]))
     path = tmp_path / "rules.yaml"
-    rulefile.save(learner.rules, path)
-    loaded = rulefile.load(path)
+    rulefile.save(learner.rules, path, learner.params)
+    loaded = rulefile.load(path).rules
     assert loaded.features == "margins"
     assert np.array_equal(loaded.view_mask, learner.rules.view_mask)
     with pytest.raises(ValueError, match="rules learned on the 'margins' features"):
         PartialRuleLearner(PartialRuleParams(), loaded)
-    data = rulefile.to_dict(loaded)
+    data = rulefile.to_dict(loaded, learner.params)
     data["features"] = "paper"
+    del data["learner"]
     with pytest.raises(rulefile.RuleFileError, match="view_mask .* out of range"):
         rulefile.from_dict(data)
-    data = rulefile.to_dict(three_rules())
-    del data["features"]  # a file from before the key: the paper's
-    assert rulefile.from_dict(data).features == "paper"
+    data = rulefile.to_dict(three_rules(), PartialRuleParams())
+    del data["features"], data["learner"]  # a file from before the keys: the paper's
+    assert rulefile.from_dict(data).rules.features == "paper"
 
 
 def test_the_learned_strategy_acts_on_the_features_the_rules_were_learned_on():
