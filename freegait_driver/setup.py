@@ -13,6 +13,7 @@ setup(
         ("share/ament_index/resource_index/packages", ["resource/" + package_name]),
         ("share/" + package_name, ["package.xml"]),
         ("share/" + package_name + "/config", glob("config/*")),
+        ("share/" + package_name + "/rviz", glob("rviz/*")),
     ],
     install_requires=["setuptools"],
     zip_safe=True,
@@ -23,11 +24,14 @@ setup(
     entry_points={
         "console_scripts": [
             "driver_node = freegait_driver.start:driver_node",
+            "mjcf = freegait_driver.mjcf:main",
+            "ros2_control_body = freegait_driver.start:ros2_control_body",
         ],
         # hardware implementations, by name (the driver node's `hardware` parameter)
         "freegait_driver.hardware": [
             "sim = freegait_driver.sim_hardware:SimHardware",
             "mujoco = freegait_driver.mujoco_hardware:MujocoHardware",
+            "ros2_control = freegait_driver.ros2_control:Ros2ControlHardware",
         ],
     },
 )

@@ -32,6 +32,7 @@ setup(
             "diagnose = freegait_learner.diagnose:main",
             "baselines = freegait_learner.baselines:main",
             "physics = freegait_learner.physics:main",
+            "bridge = freegait_learner.bridge:main",
             "body_picture = freegait_learner.body_picture:main",
             "policy_search = freegait_learner.policy_search:main",
         ],

@@ -23,7 +23,7 @@ from freegait_msgs.msg import LegStates
 from freegait_msgs.robot import is_stable
 from freegait_sim import conformance
 from freegait_sim.hexapod import Hexapod
-from freegait_sim.node import RobotConfig, RobotNode
+from freegait_sim.node import RobotConfig, RobotNode, read_description
 
 
 def failed(results) -> list[str]:
@@ -48,8 +48,37 @@ def test_the_robot_nodes_pass_the_suite(domain_id, package, executable, params):
     finally:
         robot.send_signal(signal.SIGINT)
         out, _ = robot.communicate(timeout=30)
-    assert len(results) == 18 and failed(results) == [], conformance.table(results)
+    assert len(results) == 20 and failed(results) == [], conformance.table(results)
     assert robot.returncode == 0, out
+
+
+@pytest.mark.parametrize(
+    "controller",
+    [["-p", "controller:=forward_command_controller"],
+     ["-p", "controller:=joint_trajectory_controller", "-p", "trajectory:=motion"]],
+    ids=["forward_command_controller", "joint_trajectory_controller"],
+)  # fmt: skip
+def test_the_driver_on_ros2_control_passes_the_suite_against_the_stand_in(domain_id, controller):
+    # the MuJoCo body behind ros2_control's topics (four times as fast as realtime), the driver
+    # driving it through them: its description from robot_description, its legs from
+    # joint_states, its commands to the position controller's topic
+    ns = ["-r", "__ns:=/robot1"]
+    body = start("freegait_driver", "ros2_control_body", "--ros-args", *ns,
+                 "-p", "realtime_factor:=4.0", domain=domain_id)  # fmt: skip
+    try:
+        driver = start("freegait_driver", "driver_node", "--ros-args", *ns,
+                       "-p", "hardware:=ros2_control", *controller, domain=domain_id)  # fmt: skip
+        try:
+            results = conformance.run_suite("/robot1", domain_id, timeout=30.0)
+        finally:
+            driver.send_signal(signal.SIGINT)
+            out, _ = driver.communicate(timeout=30)
+    finally:
+        body.send_signal(signal.SIGINT)
+        body_out, _ = body.communicate(timeout=30)
+    assert len(results) == 20 and failed(results) == [], conformance.table(results) + out
+    assert driver.returncode == 0 and body.returncode == 0, out + body_out
+    assert "hardware ros2_control" in out
 
 
 def test_the_suite_checks_realtime_mode(domain_id):
@@ -88,7 +117,13 @@ class Reckless:
 class RecklessNode(RobotNode):
     def __init__(self, **kwargs) -> None:
         super().__init__("reckless_driver", **kwargs)
-        self.start(Reckless(), RobotConfig())
+        robot, (description, legs) = Reckless(), read_description("")
+
+        def joints():
+            state = robot.observe()
+            return legs.kinematic(state.feet, state.lifted)
+
+        self.start(robot, RobotConfig(), description, joints)
 
 
 def test_a_driver_that_executes_unstable_commands_fails_the_suite(domain_id):

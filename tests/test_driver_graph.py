@@ -8,16 +8,31 @@ from __future__ import annotations
 import math
 import signal
 
+import numpy as np
 import pytest
 from conftest import CONFIG, Driver, empty_rule_updates, start_graph
 from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus
 from rclpy.node import Node
 from rclpy.parameter import Parameter
+from rclpy.qos import QoSProfile
+from sensor_msgs.msg import JointState
+from std_msgs.msg import String
 
 from freegait_driver.node import DriverNode
-from freegait_msgs.contract import DIAGNOSTICS, ROBOT_STATUS, RULES, RULES_QOS, STREAM_QOS
+from freegait_msgs.contract import (
+    DIAGNOSTICS,
+    JOINT_STATES,
+    LATCHED_QOS,
+    ROBOT_DESCRIPTION,
+    ROBOT_STATUS,
+    RULES,
+    RULES_QOS,
+    STREAM_QOS,
+)
+from freegait_msgs.description import JOINT_NAMES, Legs, urdf_path
 from freegait_msgs.msg import RuleSet
-from freegait_msgs.robot import is_stable
+from freegait_msgs.robot import TRIPODS, is_stable
+from freegait_sim.node import SimNode
 
 SIM = (
     "  - {package: freegait_sim, executable: sim_node, parameters: config/sim.yaml, required: true}"
@@ -129,3 +144,38 @@ def test_a_fall_of_the_mujoco_body_turns_the_drivers_status_warn(graph):
     graph.spin_until(lambda: robot_status().level == DiagnosticStatus.WARN)
     assert "1 falls" in robot_status().message
     assert {kv.key: kv.value for kv in robot_status().values}["falls"] == "1"
+
+
+@pytest.mark.parametrize(
+    ("node", "params"),
+    [(SimNode, []), (DriverNode, []), (DriverNode, [Parameter("hardware", value="mujoco")])],
+    ids=["sim", "driver", "driver-mujoco"],
+)
+def test_the_robot_publishes_its_description_and_joint_states(graph, node, params):
+    graph.add(node, parameter_overrides=params)
+    watch = graph.add(Driver)
+    descriptions: list[String] = []
+    joints: list[JointState] = []
+    watch.create_subscription(String, ROBOT_DESCRIPTION, descriptions.append, LATCHED_QOS)
+    # published in the driver's slice, in this process's executor: kept until it is taken
+    keep = QoSProfile(depth=1000, reliability=STREAM_QOS.reliability)
+    watch.create_subscription(JointState, JOINT_STATES, joints.append, keep)
+    graph.spin_until(lambda: watch.ready() and descriptions)
+    assert descriptions[0].data == urdf_path().read_text()
+    legs = Legs(descriptions[0].data)
+    state = watch.states[0]
+    for k in range(4):  # the tripod, its joints published as it walks
+        state = watch.step(graph, k, [leg in TRIPODS[k % 2] for leg in range(1, 7)])
+    graph.spin_until(lambda: joints and joints[-1].header.stamp == state.header.stamp, timeout=30)
+    last = joints[-1]  # published with the leg states that open slice 4
+    assert list(last.name) == list(JOINT_NAMES)
+    # its forward kinematics puts the feet where the leg states say they are
+    feet = legs.forward(np.array(last.position))
+    assert np.abs(feet[:, :2] - np.column_stack([state.foot_x, state.foot_y])).max() < 1e-9
+    measured = params != []  # the MuJoCo body's are measured: velocities and efforts too
+    assert len(last.velocity) == len(last.effort) == (18 if measured else 0)
+    if measured:
+        assert len(joints) > 100  # every control step of the slices, not once a slice
+    else:  # the kinematic robot's: the inverse kinematics of its feet, on the floor or lifted
+        lifted = np.array(state.lifted)
+        assert np.allclose(feet, legs.stance(feet[:, :2], lifted), atol=1e-9)

@@ -13,6 +13,8 @@
     odom_frame: odom
     # Body frame (REP 103) of feet and markers.
     base_frame: base_link
+    # URDF file of the robot, published on robot_description, whose legs' kinematics give the joint states; empty: the freegait hexapod's (freegait_msgs' urdf/hexapod.urdf; under hardware ros2_control: the robot's robot_description topic).
+    robot_description: ""
     # Hardware implementation, by its name in freegait_driver.hardware.
     hardware: sim
     # ellipse: each foot's workspace is an ellipse shaped by how its leg is mounted (workspace_tangential x workspace_radial); disc: one disc of workspace_radius for every leg (the first model, for comparison) (SPEC §1 [choice]).

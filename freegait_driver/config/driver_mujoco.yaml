@@ -13,6 +13,8 @@
     odom_frame: odom
     # Body frame (REP 103) of feet and markers.
     base_frame: base_link
+    # URDF file of the robot, published on robot_description, whose legs' kinematics give the joint states; empty: the freegait hexapod's (freegait_msgs' urdf/hexapod.urdf; under hardware ros2_control: the robot's robot_description topic).
+    robot_description: ""
     # Hardware implementation, by its name in freegait_driver.hardware.
     hardware: mujoco
     # ellipse: each foot's workspace is an ellipse shaped by how its leg is mounted (workspace_tangential x workspace_radial); disc: one disc of workspace_radius for every leg (the first model, for comparison) (SPEC §1 [choice]).
@@ -57,9 +59,11 @@
     step_height: 0.015
     # Normal force above which a foot counts as on the ground [N] (our choice, under 2 % of the 3 N a foot of the standing body carries: at 0.5 N a foot on the floor under a light load read as lifted and stopped the driver in 9 of 20 runs of random stable commands; docs/hardware.md).
     contact_force: 0.05
-    # A foot reads as on the ground for this long after it last carried more than contact_force [s] (our choice: a foot resting on the floor unloads for moments while other feet land; read as lifted, it was not lifted when commanded and the body stalled where footholds are scarce; docs/hardware.md).
+    # A foot reads as on the ground for this long after it last carried load [s] (our choice: a foot resting on the floor unloads for moments while other feet land; read as lifted, it was not lifted when commanded and the body stalled where footholds are scarce; docs/hardware.md).
     contact_memory: 0.05
-    # Period of the legs' control (new joint targets from the inverse kinematics) and of the safety measurements [s] (a servo bus's 100 Hz).
+    # Where a robot has no foot sensors: a landing foot has found the ground once the vertical force its joints' measured efforts imply exceeds this [N] (a foot of the standing freegait hexapod carries about 3 N; docs/hardware.md, "Without foot contact sensors").
+    contact_load: 0.5
+    # Period of the legs' control (new joint targets from the inverse kinematics) and of the measurements [s] (a servo bus's 100 Hz; a ros2_control robot: its controller manager's update period).
     control_period: 0.01
     # Tilt of the body beyond which it counts as a fall [rad] (our choice: about 30 deg).
     fall_tilt: 0.5

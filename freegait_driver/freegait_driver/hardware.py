@@ -18,16 +18,28 @@ timing):
 
 The driver asks ``land`` and ``lift`` only for what the stability rule allows given the latest
 reading: no implementation can make the robot unstable by answering a command.
+
+A robot run by its joints (the MuJoCo body, a ros2_control robot) implements the smaller
+``freegait_driver.joint_hardware.Joints`` instead, and ``JointHardware`` is this interface on top
+of it (the legs' kinematics from the robot's URDF, the foot trajectories, landing until load,
+contact sensing).
 """
 
 from __future__ import annotations
 
 from abc import ABC, abstractmethod
+from collections.abc import Callable
 from dataclasses import dataclass
 
 import numpy as np
 
+from freegait_msgs.description import JointStates
 from freegait_msgs.workspace import Workspaces
+
+
+class HardwareError(RuntimeError):
+    """The robot cannot go on (its joint states stopped coming, its controller does not answer,
+    its reading breaks the stability rule): the driver stops it and says why."""
 
 
 @dataclass(frozen=True)
@@ -83,6 +95,30 @@ class Hardware(ABC):
 
     nominal: np.ndarray
     workspaces: Workspaces
+    on_joints: Callable[[], None] | None = None
+    """Told at every control step by a robot with a control loop (the driver then publishes its
+    ``joint_states``); set by the driver."""
+    robot_publishes = False
+    """The robot's side publishes ``robot_description`` and ``joint_states`` itself (a ROS robot:
+    ros2_control's robot_state_publisher and joint_state_broadcaster), not the driver."""
+
+    @classmethod
+    def connect(cls, params, node, description: str | None) -> Hardware:
+        """The implementation as the driver ``node`` builds it, from its ``params`` (its
+        ``Params`` dataclass) and the URDF text of the driver's ``robot_description`` parameter
+        (None: not set). An implementation that speaks ROS itself uses the node (its context);
+        the others are ``cls(params)``."""
+        return cls(params)
+
+    def description(self) -> str | None:
+        """The URDF of the robot, for the driver to publish on robot_description (None, the
+        default: it has none)."""
+        return None
+
+    def joint_states(self) -> JointStates | None:
+        """The joints now, for the driver to publish on joint_states (None, the default: it has
+        none to tell)."""
+        return None
 
     @abstractmethod
     def read(self) -> Reading:
@@ -111,6 +147,10 @@ class Hardware(ABC):
         the MuJoCo body's: falls, stability margin, tilt, slip). A ``falls`` above 0 makes the
         robot's status WARN."""
         return {}
+
+    def close(self) -> None:  # noqa: B027 (an optional hook)
+        """Let go of the robot (the driver is going away; after ``emergency_stop``). Nothing by
+        default."""
 
     @abstractmethod
     def emergency_stop(self) -> None:

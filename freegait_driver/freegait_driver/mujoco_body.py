@@ -1,9 +1,12 @@
-"""The hexapod as a MuJoCo body (``models/hexapod.xml``, issue 18): its legs' kinematics, read
-from the model, and what a physical implementation of the hardware interface measures on it.
-Pure Python + numpy + ``mujoco`` (the ``mujoco-core`` wheel: no rendering).
+"""The hexapod as a MuJoCo body (``models/hexapod.xml``, generated from the robot's URDF by
+``freegait_driver.mjcf``): the model and its state, and what a physical implementation of the
+hardware interface measures on it. Pure Python + numpy + ``mujoco`` (the ``mujoco-core`` wheel: no
+rendering).
 
 Feet are foot-sphere centres in the body frame (``base_link``, REP 103) [m], shape (6, 3), index
-= leg - 1; joint angles are (coxa, femur, tibia) per leg [rad], shape (6, 3).
+= leg - 1; joint angles are (coxa, femur, tibia) per leg [rad], shape (6, 3), in the order of
+``freegait_msgs.description.JOINT_NAMES`` when flat. The legs' kinematics are the description's
+(``freegait_msgs.description.Legs``), not the model's.
 """
 
 from __future__ import annotations
@@ -15,12 +18,9 @@ from pathlib import Path
 import mujoco
 import numpy as np
 
+from freegait_msgs.description import PARTS, STAND_HEIGHT
+from freegait_msgs.robot import LEGS
 from freegait_sim.terrain import Terrain
-
-LEGS = range(1, 7)
-STAND_HEIGHT = 0.06
-"""Height of the body centre above the floor when standing [m] (the model's start pose)."""
-
 
 MODEL = files("freegait_driver") / "models" / "hexapod.xml"
 """The MJCF file of the body, installed with the package."""
@@ -46,11 +46,6 @@ def convex_hull(points: list[list[float]]) -> list[tuple[float, float]]:
             chain.append(p)
         chains.append(chain[:-1])
     return chains[0] + chains[1]
-
-
-def _legs(bad: np.ndarray) -> list[int]:
-    """The legs (1 to 6) of ``bad``, shape (..., 6), true in any pose."""
-    return [int(leg) + 1 for leg in np.flatnonzero(bad.reshape(-1, 6).any(axis=0))]
 
 
 def floor_with_holes(spec: mujoco.MjSpec, terrain: Terrain) -> mujoco.MjModel:
@@ -90,14 +85,12 @@ def floor_with_holes(spec: mujoco.MjSpec, terrain: Terrain) -> mujoco.MjModel:
 
 
 class Body:
-    """The model and its state, with each leg's mounting and link lengths read from the model.
+    """The model and its state.
 
     Attributes:
-        hips: shape (6, 3), each coxa joint in the body frame [m].
-        mount_yaw: shape (6,), the direction each leg points in at coxa angle 0 [rad].
-        coxa, femur, tibia: link lengths [m] (the same for every leg; checked on load).
         links: shape (6, 3), the ids of each leg's coxa, femur and tibia bodies (their origins are
             the joints).
+        qpos, dof: shape (18,), each joint's address in ``qpos`` and in ``qvel``.
         foot_radius: radius of the foot spheres [m].
     """
 
@@ -113,60 +106,26 @@ class Body:
         def ids(kind, names):
             return np.array([mujoco.mj_name2id(m, kind, name) for name in names])
 
-        parts = [f"leg{g}_{part}" for g in LEGS for part in ("coxa", "femur", "tibia")]
-        coxa, femur, tibia = (ids(mujoco.mjtObj.mjOBJ_BODY, parts)[k::3] for k in range(3))
-        self.links = np.stack([coxa, femur, tibia], axis=1)  # (6, 3) body ids
-        self.hips = m.body_pos[coxa].copy()
-        w, z = m.body_quat[coxa, 0], m.body_quat[coxa, 3]
-        self.mount_yaw = 2.0 * np.arctan2(z, w)  # the coxa frames are turned about z only
+        parts = [f"leg{g}_{part}" for g in LEGS for part in PARTS]
+        self.links = ids(mujoco.mjtObj.mjOBJ_BODY, [f"{p}_link" for p in parts]).reshape(6, 3)
         feet = [f"leg{g}_foot" for g in LEGS]
         self.sites = ids(mujoco.mjtObj.mjOBJ_SITE, feet)
         self.feet_geoms = ids(mujoco.mjtObj.mjOBJ_GEOM, feet)
-        lengths = np.stack([m.body_pos[femur, 0], m.body_pos[tibia, 0], m.site_pos[self.sites, 0]])
-        if not np.allclose(lengths, lengths[:, :1]):
-            raise ValueError(f"{path}: the legs' links differ in length: {lengths}")
-        self.coxa, self.femur, self.tibia = (float(v) for v in lengths[:, 0])
         self.foot_radius = float(m.geom_size[self.feet_geoms[0], 0])
         self.base = mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_BODY, "base_link")
         self.body_geom = mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_GEOM, "body")
         joints = ids(mujoco.mjtObj.mjOBJ_JOINT, parts)
-        self.qpos = m.jnt_qposadr[joints]
-        self.ranges = m.jnt_range[joints].reshape(6, 3, 2)
-        self.low, self.high = self.ranges[..., 0].copy(), self.ranges[..., 1].copy()
+        self.qpos, self.dof = m.jnt_qposadr[joints], m.jnt_dofadr[joints]
         self._foot_leg = {int(g): leg for leg, g in enumerate(self.feet_geoms)}
 
-    def inverse_kinematics(self, feet: np.ndarray) -> np.ndarray:
-        """shape (..., 6, 3): the joint angles that put each foot at ``feet`` (shape (..., 6, 3),
-        body frame; the leading axes are poses, e.g. a motion's control steps, solved in one
-        call), the knee above the line from the femur joint to the foot. ValueError for a foot out
-        of reach or beyond a joint's range in any of the poses."""
-        rel = np.asarray(feet, dtype=np.float64) - self.hips
-        x, y, z = rel[..., 0], rel[..., 1], rel[..., 2]
-        coxa = np.arctan2(y, x) - self.mount_yaw
-        coxa = (coxa + np.pi) % (2.0 * np.pi) - np.pi
-        reach = np.hypot(x, y) - self.coxa  # along the leg, from the femur joint
-        down = -z
-        a, b = self.femur, self.tibia
-        cos_knee = (reach**2 + down**2 - a * a - b * b) / (2.0 * a * b)
-        if np.any(np.abs(cos_knee) > 1.0):
-            raise ValueError(f"feet out of reach: legs {_legs(np.abs(cos_knee) > 1.0)}")
-        knee = np.arccos(cos_knee)
-        femur = np.arctan2(down, reach) - np.arctan2(b * np.sin(knee), a + b * np.cos(knee))
-        angles = np.stack([coxa, femur, knee], axis=-1)
-        outside = (angles < self.low) | (angles > self.high)
-        if outside.any():
-            raise ValueError(f"joint range exceeded: legs {_legs(outside.any(axis=-1))}")
-        return angles
-
-    def stand(self, feet: np.ndarray, height: float = STAND_HEIGHT) -> None:
-        """Put the body level at ``height`` above the floor, the joints at the angles that place
-        the feet at ``feet`` (body frame), at rest, with the actuators told to hold them."""
-        angles = self.inverse_kinematics(feet)
+    def stand(self, angles: np.ndarray, height: float = STAND_HEIGHT) -> None:
+        """Put the body level at ``height`` above the floor, the joints at ``angles`` (shape
+        (6, 3)), at rest, with the actuators told to hold them."""
         mujoco.mj_resetData(self.model, self.data)
         self.data.qpos[:3] = (0.0, 0.0, height)
         self.data.qpos[3:7] = (1.0, 0.0, 0.0, 0.0)
-        self.data.qpos[self.qpos] = angles.ravel()
-        self.data.ctrl[:] = angles.ravel()
+        self.data.qpos[self.qpos] = np.ravel(angles)
+        self.data.ctrl[:] = np.ravel(angles)
         mujoco.mj_forward(self.model, self.data)
 
     def feet(self) -> np.ndarray:

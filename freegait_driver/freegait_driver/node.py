@@ -15,10 +15,11 @@ from importlib.metadata import entry_points
 
 from rclpy.exceptions import ParameterException
 
+from freegait_driver.hardware import HardwareError
 from freegait_driver.robot import DriverRobot
 from freegait_msgs.node_main import declare_parameters, run_node
 from freegait_msgs.params import param
-from freegait_sim.node import RobotConfig, RobotNode
+from freegait_sim.node import RobotConfig, RobotNode, read_description
 from freegait_sim.terrain import TerrainError
 
 HARDWARE = "freegait_driver.hardware"
@@ -48,18 +49,38 @@ class DriverNode(RobotNode):
         if config.hardware not in known:
             raise ValueError(f"unknown hardware {config.hardware!r}; known: {sorted(known)}")
         hardware_class = known[config.hardware]
-        hardware = hardware_class(declare_parameters(self, hardware_class.Params))
-        self.start(DriverRobot(hardware), config)
+        params = declare_parameters(self, hardware_class.Params)
+        description = (
+            read_description(config.robot_description)[0] if config.robot_description else None
+        )
+        self.hardware = hardware_class.connect(params, self, description)
+        self.hardware.on_joints = self.publish_joints  # a robot with a control loop: each step
+        own = not self.hardware.robot_publishes
+        try:
+            self.start(
+                DriverRobot(self.hardware), config, self.hardware.description() if own else None,
+                self.hardware.joint_states if own else None,
+            )  # fmt: skip
+        except Exception:
+            self.hardware.close()  # let go of the robot: this node will not run
+            raise
         self.get_logger().info(f"up: {config.mode} mode, hardware {config.hardware}")
 
     def destroy_node(self) -> None:
-        self.robot.stop()  # a driver that goes away leaves its robot stopped
+        try:
+            self.robot.stop()  # a driver that goes away leaves its robot stopped
+        finally:
+            self.hardware.close()
         super().destroy_node()
 
 
 def main(args: list[str] | None = None) -> int:
     return run_node(
-        DriverNode, "freegait_driver", args, (TerrainError, ValueError, ParameterException)
+        DriverNode,
+        "freegait_driver",
+        args,
+        (TerrainError, ValueError, ParameterException, HardwareError),
+        (HardwareError,),
     )
 
 

@@ -14,13 +14,13 @@ import math
 
 import numpy as np
 
-from freegait_driver.hardware import Hardware, Reading
+from freegait_driver.hardware import Hardware, HardwareError, Reading
 from freegait_msgs.robot import LEGS, NEIGHBOURS, is_stable, unstable_pairs
 from freegait_msgs.workspace import rear_margins, support_twist
 from freegait_sim.hexapod import LegStates, held_info
 
 
-class UnstableReadingError(RuntimeError):
+class UnstableReadingError(HardwareError):
     """The hardware reports two neighbouring legs in the air: it was stopped."""
 
 
@@ -31,7 +31,8 @@ class DriverRobot:
     (counted ``rejected_unstable``); a lift next to a leg still in the air (one that found no
     foothold) is cancelled (``cancelled_lifts``); the hardware is only asked for configurations
     that obey the stability rule given its latest reading, and a reading that breaks it stops the
-    robot (``emergency_stop``, ``UnstableReadingError``).
+    robot (``emergency_stop``, ``UnstableReadingError``), as does any ``HardwareError`` the
+    hardware raises in a slice.
     """
 
     def __init__(self, hardware: Hardware) -> None:
@@ -64,6 +65,15 @@ class DriverRobot:
         )
 
     def step(self, up) -> tuple[LegStates, float, bool, bool, dict]:
+        try:
+            return self._step(up)
+        except UnstableReadingError:
+            raise  # stopped already
+        except HardwareError:
+            self.stop()
+            raise
+
+    def _step(self, up) -> tuple[LegStates, float, bool, bool, dict]:
         up = np.asarray(up, dtype=bool).reshape(-1)
         if up.shape != (6,):
             raise ValueError(f"step: expected 6 leg values, got {up.shape[0]}")

@@ -6,6 +6,7 @@ from __future__ import annotations
 from dataclasses import dataclass, fields
 
 from freegait_driver.hardware import Hardware, Motion, Reading
+from freegait_msgs.description import JointStates, Legs, urdf_path
 from freegait_msgs.params import param
 from freegait_sim.hexapod import Hexapod, HexapodParams
 
@@ -23,16 +24,30 @@ class SimHardwareParams(HexapodParams):
 class SimHardware(Hardware):
     """A ``Hexapod`` as the driver's hardware: ``land`` and ``lift`` are the two halves of its
     slice (``Hexapod.land``, ``Hexapod.lift``), ``advance`` reports the body's motion of the
-    slice they made."""
+    slice they made; its joints are the inverse kinematics of its feet in the robot's
+    description (``description``: a URDF's text; None: the freegait hexapod's)."""
 
     Params = SimHardwareParams
 
-    def __init__(self, params: SimHardwareParams) -> None:
+    @classmethod
+    def connect(cls, params, node, description: str | None) -> SimHardware:
+        return cls(params, description)
+
+    def __init__(self, params: SimHardwareParams, description: str | None = None) -> None:
+        self._description = description or urdf_path().read_text()
+        self.legs = Legs(self._description)
         self.sim = Hexapod(params.hexapod())
         self.sim.reset(seed=params.seed)
         self.nominal = self.sim.nominal
         self.workspaces = self.sim.workspaces
         self._motion: Motion | None = None
+
+    def description(self) -> str:
+        return self._description
+
+    def joint_states(self) -> JointStates | None:
+        state = self.sim.observe()
+        return self.legs.kinematic(state.feet, state.lifted)
 
     def read(self) -> Reading:
         state = self.sim.observe()

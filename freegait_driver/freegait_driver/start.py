@@ -5,3 +5,4 @@ starting (importing rclpy and its module) ends it quietly, as one while it runs 
 from freegait_msgs.startup import quietly
 
 driver_node = quietly("freegait_driver.node")
+ros2_control_body = quietly("freegait_driver.ros2_control_body")

@@ -1,6 +1,6 @@
-"""The MuJoCo body (issue 18, its first part): the model agrees with the kinematic sim's geometry,
-its legs' inverse kinematics is exact, it stands on six legs and on either tripod, and its floor
-has the kinematic sim's holes."""
+"""The MuJoCo body (issue 18, its first part): the description's inverse kinematics puts its
+feet exactly, it stands on six legs and on either tripod, and its floor has the kinematic sim's
+holes."""
 
 import math
 
@@ -8,7 +8,8 @@ import mujoco
 import numpy as np
 import pytest
 
-from freegait_driver.mujoco_body import HOLE_DEPTH, STAND_HEIGHT, Body
+from freegait_driver.mujoco_body import HOLE_DEPTH, Body
+from freegait_msgs.description import STAND_HEIGHT, Legs, urdf_path
 from freegait_msgs.robot import TRIPODS
 from freegait_sim.hexapod import HexapodParams
 from freegait_sim.terrain import Terrain
@@ -17,6 +18,9 @@ PARAMS = HexapodParams()
 NOMINAL = PARAMS.nominal_points()
 TRIANGLE_EDGE = 0.1 * 0.08 / math.hypot(0.1, 0.16)
 """Distance from the body centre to the line through feet 2 (0.1, -0.08) and 3 (0, 0.08) [m]."""
+
+
+LEGS = Legs(urdf_path().read_text())
 
 
 @pytest.fixture(scope="module")
@@ -29,15 +33,9 @@ def on_floor(body: Body, xy: np.ndarray) -> np.ndarray:
     return np.column_stack([xy, np.full(len(xy), -STAND_HEIGHT + body.foot_radius)])
 
 
-def test_each_leg_is_mounted_on_the_line_to_its_nominal_foot(body):
-    # the hip lies between the body centre and the nominal point, and the leg points at it
-    u = NOMINAL / np.linalg.norm(NOMINAL, axis=1, keepdims=True)
-    assert np.allclose(np.column_stack([np.cos(body.mount_yaw), np.sin(body.mount_yaw)]), u)
-    along = np.einsum("ij,ij->i", NOMINAL - body.hips[:, :2], u)
-    assert np.allclose(body.hips[:, :2] + along[:, None] * u, NOMINAL, atol=1e-6)
-    assert np.all(along > body.coxa)
-    # left and right legs are mirror images
-    assert np.allclose(body.hips[1::2] * [1, -1, 1], body.hips[::2])
+def stand(body: Body, feet: np.ndarray) -> None:
+    """The body standing with its feet at ``feet`` (the description's inverse kinematics)."""
+    body.stand(LEGS.inverse(feet))
 
 
 def test_inverse_kinematics_reaches_every_point_of_every_workspace_exactly(body):
@@ -50,7 +48,7 @@ def test_inverse_kinematics_reaches_every_point_of_every_workspace_exactly(body)
         points.append(workspaces.boundary(w))
     for offsets in points:
         feet = on_floor(body, NOMINAL + offsets)
-        body.stand(feet)  # the pose of the joint angles the inverse kinematics gave
+        stand(body, feet)  # the pose of the joint angles the inverse kinematics gave
         assert np.abs(body.feet() - feet).max() < 1e-9
 
 
@@ -59,25 +57,25 @@ def test_inverse_kinematics_of_many_poses_at_once_is_each_pose_s(body):
     workspaces = PARAMS.workspaces()
     poses = np.stack([on_floor(body, NOMINAL + workspaces.sample(rng)) for _ in range(20)])
     poses[:, :, 2] += rng.uniform(0.0, 0.015, (20, 6))  # feet lifted by up to a step's height
-    at_once = body.inverse_kinematics(poses.reshape(4, 5, 6, 3))
+    at_once = LEGS.inverse(poses.reshape(4, 5, 6, 3))
     assert at_once.shape == (4, 5, 6, 3)
-    one_by_one = np.stack([body.inverse_kinematics(pose) for pose in poses])
+    one_by_one = np.stack([LEGS.inverse(pose) for pose in poses])
     assert np.array_equal(at_once.reshape(20, 6, 3), one_by_one)
     # one pose out of reach refuses them all, naming its leg
-    poses[13, 4, :2] = body.hips[4, :2] + [0.0, -0.2]
+    poses[13, 4, :2] = LEGS.hips[4, :2] + [0.0, -0.2]
     with pytest.raises(ValueError, match=r"out of reach: legs \[5\]"):
-        body.inverse_kinematics(poses)
+        LEGS.inverse(poses)
 
 
 def test_a_foot_out_of_reach_is_refused(body):
     feet = on_floor(body, NOMINAL)
-    feet[2, :2] = body.hips[2, :2] + [0.0, 0.2]  # 0.2 m from the middle left hip
+    feet[2, :2] = LEGS.hips[2, :2] + [0.0, 0.2]  # 0.2 m from the middle left hip
     with pytest.raises(ValueError, match=r"out of reach: legs \[3\]"):
-        body.inverse_kinematics(feet)
+        LEGS.inverse(feet)
 
 
 def test_it_stands_on_six_legs_and_carries_its_weight_on_them(body):
-    body.stand(on_floor(body, NOMINAL))
+    stand(body, on_floor(body, NOMINAL))
     body.step(1.0)
     weight = body.model.body_mass.sum() * 9.81
     forces = body.contact_forces()
@@ -91,10 +89,10 @@ def test_it_stands_on_six_legs_and_carries_its_weight_on_them(body):
 def test_it_stands_on_either_tripod_with_the_other_legs_lifted(body, tripod):
     feet = on_floor(body, NOMINAL)
     lifted = [leg - 1 for leg in range(1, 7) if leg not in tripod]
-    body.stand(feet)
+    stand(body, feet)
     body.step(0.2)
     feet[lifted, 2] += 0.02  # the other three feet 2 cm up
-    body.data.ctrl[:] = body.inverse_kinematics(feet).ravel()
+    body.data.ctrl[:] = LEGS.inverse(feet).ravel()
     body.step(1.0)
     forces = body.contact_forces()
     assert np.all(forces[lifted] == 0.0)
@@ -108,7 +106,7 @@ def test_it_stands_on_either_tripod_with_the_other_legs_lifted(body, tripod):
 
 
 def test_the_stability_margin_on_six_legs_and_on_too_few(body):
-    body.stand(on_floor(body, NOMINAL))
+    stand(body, on_floor(body, NOMINAL))
     six = np.ones(6, dtype=bool)
     assert body.stability_margin(six) == pytest.approx(0.08)  # the sides of the hexagon
     two = np.array([True, True, False, False, False, False])
@@ -149,11 +147,11 @@ def test_a_foot_set_down_over_a_hole_finds_no_ground():
     holes[9:12, 9:12] = True
     origin = (NOMINAL[0, 0] - 0.105, NOMINAL[0, 1] - 0.105)  # the hole's centre at the foot
     body = Body(terrain=Terrain(holes=holes, resolution=0.01, origin=origin))
-    body.stand(on_floor(body, NOMINAL))
+    stand(body, on_floor(body, NOMINAL))
     body.step(1.0)
     forces = body.contact_forces()
     assert forces[0] == 0.0 and np.all(forces[1:] > 0.1)  # leg 1 hangs in the hole
     flat = Body()
-    flat.stand(on_floor(flat, NOMINAL))
+    stand(flat, on_floor(flat, NOMINAL))
     flat.step(1.0)
     assert flat.contact_forces()[0] > 0.1  # on the flat floor the same foot carries load

@@ -10,7 +10,8 @@ import numpy as np
 import pytest
 import yaml
 
-from freegait_driver.mujoco_hardware import MujocoHardware, MujocoHardwareParams, smooth
+from freegait_driver.joint_hardware import smooth
+from freegait_driver.mujoco_hardware import MujocoHardware, MujocoHardwareParams
 from freegait_driver.node import DriverConfig, implementations
 from freegait_driver.robot import DriverRobot, UnstableReadingError
 from freegait_msgs.robot import TRIPODS, is_stable
@@ -111,7 +112,7 @@ def test_a_tenth_of_a_second_slice_asks_a_middle_coxa_for_more_speed_than_its_se
     back, front = feet.copy(), feet.copy()
     back[:, 0] -= 0.02
     front[:, 0] += 0.02
-    angles = hardware.body.inverse_kinematics(np.stack([back, front]))
+    angles = hardware.legs.inverse(np.stack([back, front]))
     sweep = float(abs(angles[1, 2, 0] - angles[0, 2, 0]))  # leg 3's coxa
     assert sweep == pytest.approx(0.836, abs=0.001)
     peak = {t: 1.875 * sweep / t for t in (1.0, 0.1)}

@@ -123,9 +123,10 @@ def nodes(graph_file: Path, extra_params: list[str], robots: int | None = None) 
     ]
 
 
-def _child_setup() -> None:
-    # A shell that is not interactive starts background jobs with SIGINT ignored; children would
-    # inherit that and could not be stopped with Ctrl-C.
+def child_setup() -> None:
+    """A started node's set-up (``preexec_fn``): Ctrl-C's default action, and SIGTERM when the
+    process that started it dies. A shell that is not interactive starts background jobs with
+    SIGINT ignored; children would inherit that and could not be stopped with Ctrl-C."""
     signal.signal(signal.SIGINT, signal.SIG_DFL)
     ctypes.CDLL(None, use_errno=True).prctl(_PR_SET_PDEATHSIG, signal.SIGTERM)
 
@@ -155,7 +156,7 @@ class Supervised:
         self.proc = self.start()
 
     def start(self) -> subprocess.Popen:
-        return subprocess.Popen(self.node.cmd, env=self.env, preexec_fn=_child_setup)
+        return subprocess.Popen(self.node.cmd, env=self.env, preexec_fn=child_setup)
 
     def check(self, now: float) -> int | None:
         """Start it again when its delay is over; return its exit code when it has just exited

@@ -19,6 +19,8 @@ TF = "tf"
 TERRAIN = "freegait/terrain"
 MARKERS = "freegait/markers"
 DIAGNOSTICS = "diagnostics"
+ROBOT_DESCRIPTION = "robot_description"
+JOINT_STATES = "joint_states"
 ROBOT_STATUS = ": interlock"
 """A robot node's status on ``diagnostics`` is named ``<node name>: interlock``; its values are
 its interlock counters and ``slice``, the slice it is at."""
@@ -60,7 +62,7 @@ and rebuilds the rules the learner holds now."""
 TF_QOS = QoSProfile(depth=100, reliability=ReliabilityPolicy.RELIABLE)
 """tf, as tf2's broadcasters use it."""
 
-MAY_MISS = frozenset({LEG_STATES, GAIT_STATE, ODOM, TF, MARKERS, DIAGNOSTICS})
+MAY_MISS = frozenset({LEG_STATES, GAIT_STATE, ODOM, TF, MARKERS, DIAGNOSTICS, JOINT_STATES})
 """The topics a reader may miss messages of, so that a check of them is one of consistency (each
 message that came is right), never of completeness. The volatile ones (odom, tf, markers, gait
 state, diagnostics) give a reader nothing published before the publisher matched it, and a
@@ -85,6 +87,8 @@ TYPES = {
     TERRAIN: "nav_msgs/msg/OccupancyGrid",
     MARKERS: "visualization_msgs/msg/MarkerArray",
     DIAGNOSTICS: "diagnostic_msgs/msg/DiagnosticArray",
+    ROBOT_DESCRIPTION: "std_msgs/msg/String",
+    JOINT_STATES: "sensor_msgs/msg/JointState",
 }
 """Each topic's message type (``cmd_vel`` is ``geometry_msgs/msg/TwistStamped`` when the robot's
 ``cmd_vel_stamped`` is set)."""
@@ -119,6 +123,14 @@ NOTES = {
     TERRAIN: "Holes = 100, ground = 0; an empty grid when flat.",
     MARKERS: "Feet (green down, red up), each leg's workspace outline (a line strip), heading "
     "arrow, in base_link.",
+    ROBOT_DESCRIPTION: "The URDF of the robot (freegait_msgs' urdf/hexapod.urdf, or the file of "
+    "the robot_description parameter), once, latched, as robot_state_publisher publishes it; "
+    "under hardware ros2_control the robot's side publishes it and the driver reads it.",
+    JOINT_STATES: "The 18 joints leg<i>_coxa, leg<i>_femur, leg<i>_tibia (the description's), as "
+    "joint_state_broadcaster publishes them: measured on the MuJoCo body (positions, velocities, "
+    "efforts, every control step), from the legs' inverse kinematics on the kinematic sim and "
+    "the sim-backed driver (positions, with each leg states); built only when someone subscribes; "
+    "under hardware ros2_control, the robot's.",
     DIAGNOSTICS: "1 Hz, one status per node: the robot's interlock counters and its current slice "
     "in a status named '<node name>: interlock' (also on every refusal), the "
     "gait's strategy, wait and dropped inputs, the learner's rules, slices learned, each robot's "
@@ -129,6 +141,8 @@ NOTES = {
 
 _ROBOT = {
     LEG_STATES: LATCHED_QOS,
+    ROBOT_DESCRIPTION: LATCHED_QOS,
+    JOINT_STATES: STREAM_QOS,
     REWARD: HISTORY_QOS,
     EXPERIENCE: EXPERIENCE_QOS,
     ODOM: STREAM_QOS,

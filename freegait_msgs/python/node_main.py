@@ -181,11 +181,13 @@ def run_node(
     name: str,
     args: list[str] | None = None,
     startup_errors: tuple[type[BaseException], ...] = (),
+    stop_errors: tuple[type[BaseException], ...] = (),
 ) -> int:
     """Build the node and spin it until Ctrl-C or SIGTERM; return the process exit code.
 
     A ``startup_errors`` exception from ``factory`` (a bad parameter, an unreadable file) is logged
-    as ``cannot start: <reason>`` and gives exit code 1.
+    as ``cannot start: <reason>`` and gives exit code 1; a ``stop_errors`` one raised while it runs
+    (a robot that had to stop) as ``stopped: <reason>``, exit code 1.
 
     A stop signal raises nothing here: rclpy's own handler (installed by ``rclpy.init``) shuts
     the context down, and the spin ends between callbacks. A KeyboardInterrupt raised wherever the
@@ -206,6 +208,9 @@ def run_node(
             return 1
         try:
             rclpy.spin(node)
+        except stop_errors as exc:
+            rclpy.logging.get_logger(name).fatal(f"stopped: {exc}")
+            return 1
         finally:
             teardown(node)
     return 0

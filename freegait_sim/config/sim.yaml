@@ -8,6 +8,7 @@
     cmd_vel_stamped: false    # true: cmd_vel is geometry_msgs/TwistStamped
     odom_frame: odom
     base_frame: base_link
+    robot_description: ""      # URDF file of the robot (robot_description, joint states); "": the freegait hexapod's
     workspace_shape: ellipse  # ellipse (one per leg, shaped by its mounting) | disc (the same for all)
     workspace_tangential: 0.036  # [m] ellipse semi-axis along the leg's swing (perpendicular to the hip line)
     workspace_radial: 0.025   # [m] ellipse semi-axis along the line from the body centre to the nominal point

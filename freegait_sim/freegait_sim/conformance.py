@@ -11,7 +11,10 @@ the three, a command for another
 slice ignored and counted, an unstable command refused and held (counted, nothing lifted), a NaN
 ``cmd_vel`` refused (counted, the heading kept), odometry and tf in the contract's frames with
 the reward's stamp (checked for consistency, not completeness: ``contract.MAY_MISS``); in
-realtime mode, slices missed without commands, counted and held. A restart
+realtime mode, slices missed without commands, counted and held; and, published in the robot's
+namespace by the robot node or its ros2_control side, the robot's URDF on ``robot_description``
+(latched, a description of the joint convention rooted at ``base_link``) and its
+``joint_states`` (the description's 18 joints). A restart
 seen as a new run (its first leg states are for slice 0) is checked by whoever can restart the
 robot: ``restart_starts_at_zero`` (the pytest entry point does). The exit code is 1 when a check
 fails.
@@ -40,9 +43,12 @@ from rclpy.context import Context
 from rclpy.executors import SingleThreadedExecutor
 from rclpy.node import Node
 from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy
+from sensor_msgs.msg import JointState
+from std_msgs.msg import String
 from tf2_msgs.msg import TFMessage
 
 from freegait_msgs import contract
+from freegait_msgs.description import JOINT_NAMES, DescriptionError, Legs
 from freegait_msgs.msg import Experience, LegStates, Reward, StepCommand
 from freegait_msgs.robot import TRIPODS, is_stable
 
@@ -96,6 +102,14 @@ class Checker(Node):
         self.create_subscription(Odometry, contract.ODOM, self.odom.append, KEEP_STREAM)
         self.create_subscription(TFMessage, contract.TF, self.tf.append, KEEP_STREAM)
         self.create_subscription(DiagnosticArray, contract.DIAGNOSTICS, self.on_diag, KEEP_STREAM)
+        self.description: str | None = None
+        self.joints: list[JointState] = []
+        self.create_subscription(String, contract.ROBOT_DESCRIPTION, self.on_description,
+                                 contract.LATCHED_QOS)  # fmt: skip
+        self.create_subscription(JointState, contract.JOINT_STATES, self.joints.append, KEEP_STREAM)
+
+    def on_description(self, msg: String) -> None:
+        self.description = msg.data
 
     def on_states(self, msg: LegStates) -> None:
         self.states.setdefault(msg.slice, msg)
@@ -298,11 +312,34 @@ class Suite:
             held and n.counters.get("missed_slices", 0) >= before + 3,
         )
 
+    def joints(self) -> None:
+        n = self.node
+        if not self.spin_until(lambda: n.description is not None):
+            self.record("robot_description: the robot's URDF, latched", False, "none came")
+        else:
+            try:
+                legs = Legs(n.description)
+                ok, detail = legs.base == "base_link", f"rooted at {legs.base}"
+            except DescriptionError as exc:
+                ok, detail = False, str(exc)
+            self.record("robot_description: a URDF of the joint convention, latched", ok, detail)
+        if self.mode == "lockstep" and not n.joints:  # a kinematic robot's come with its slices
+            k = max(n.states)
+            n.cmd.publish(StepCommand(slice=k, up=_tripod(k), strategy="conformance"))
+        if not self.spin_until(lambda: bool(n.joints)):
+            self.record("joint_states: the description's 18 joints", False, "none came")
+            return
+        named = all(list(m.name) == list(JOINT_NAMES) and len(m.position) == 18 for m in n.joints)
+        finite = all(math.isfinite(p) for m in n.joints for p in m.position)
+        self.record("joint_states: the description's 18 joints", named and finite,
+                    f"{len(n.joints)} messages")  # fmt: skip
+
     def run(self) -> list[Result]:
         if self.find_robot():
             self.qos()
             self.latched()
             self.lockstep() if self.mode == "lockstep" else self.realtime()
+            self.joints()
         return self.results
 
     # -- helpers ------------------------------------------------------------------------------

@@ -8,9 +8,11 @@ import numpy as np
 from builtin_interfaces.msg import Time
 from geometry_msgs.msg import Point, TransformStamped, Vector3
 from nav_msgs.msg import OccupancyGrid, Odometry
+from sensor_msgs.msg import JointState
 from std_msgs.msg import ColorRGBA, Header
 from visualization_msgs.msg import Marker, MarkerArray
 
+from freegait_msgs.description import JOINT_NAMES, JointStates
 from freegait_msgs.msg import LegStates as LegStatesMsg
 from freegait_msgs.msg import Reward
 from freegait_sim.hexapod import LegStates
@@ -30,6 +32,18 @@ def leg_states_to_msg(state: LegStates, stamp: Time, frame: str) -> LegStatesMsg
         foot_y=state.feet[:, 1],
         rear_margin=state.rear_margin,
     )
+
+
+def joint_state_msg(joints: JointStates, stamp: Time) -> JointState:
+    """The joints as sensor_msgs/JointState, named as ``JOINT_NAMES`` (velocities and efforts
+    empty where not known, as the message allows)."""
+
+    def listed(values):
+        return [] if values is None else np.asarray(values, dtype=np.float64).tolist()
+
+    return JointState(header=Header(stamp=stamp), name=list(JOINT_NAMES),
+                      position=listed(joints.position), velocity=listed(joints.velocity),
+                      effort=listed(joints.effort))  # fmt: skip
 
 
 def reward_to_msg(slice_: int, info: dict, stamp: Time) -> Reward:

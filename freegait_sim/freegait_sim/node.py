@@ -3,13 +3,17 @@
 from __future__ import annotations
 
 import sys
+from collections.abc import Callable
 from dataclasses import dataclass
+from pathlib import Path
 
 from diagnostic_msgs.msg import DiagnosticArray
 from geometry_msgs.msg import Twist, TwistStamped
 from nav_msgs.msg import OccupancyGrid, Odometry
 from rclpy.exceptions import ParameterException
 from rclpy.node import Node
+from sensor_msgs.msg import JointState
+from std_msgs.msg import String
 from tf2_msgs.msg import TFMessage
 from visualization_msgs.msg import MarkerArray
 
@@ -21,11 +25,13 @@ from freegait_msgs.contract import (
     EXPERIENCE,
     EXPERIENCE_QOS,
     HISTORY_QOS,
+    JOINT_STATES,
     LATCHED_QOS,
     LEG_STATES,
     MARKERS,
     ODOM,
     REWARD,
+    ROBOT_DESCRIPTION,
     ROBOT_STATUS,
     STEP_COMMAND,
     STREAM_QOS,
@@ -33,6 +39,7 @@ from freegait_msgs.contract import (
     TF,
     TF_QOS,
 )
+from freegait_msgs.description import DescriptionError, JointStates, Legs, urdf_path
 from freegait_msgs.msg import Experience, LegStates, Reward, StepCommand
 from freegait_msgs.node_main import (
     QUIET,
@@ -64,6 +71,12 @@ class RobotConfig:
     )
     odom_frame: str = param("odom", "World frame of odometry, tf and the terrain.")
     base_frame: str = param("base_link", "Body frame (REP 103) of feet and markers.")
+    robot_description: str = param(
+        "",
+        "URDF file of the robot, published on robot_description, whose legs' kinematics give "
+        "the joint states; empty: the freegait hexapod's (freegait_msgs' urdf/hexapod.urdf; "
+        "under hardware ros2_control: the robot's robot_description topic).",
+    )
 
     def __post_init__(self) -> None:
         if self.mode not in ("lockstep", "realtime"):
@@ -88,8 +101,17 @@ class RobotNode(Node):
     (``freegait_driver``) are its two kinds; a subclass declares its parameters, builds its robot
     and calls ``start``."""
 
-    def start(self, robot, config: RobotConfig) -> None:
-        self.robot, self.config = robot, config
+    def start(
+        self,
+        robot,
+        config: RobotConfig,
+        description: str | None,
+        joints: Callable[[], JointStates | None] | None,
+    ) -> None:
+        """Publish and serve the contract for ``robot``; ``description``: the URDF to publish on
+        robot_description, and ``joints``: the robot's joints now, for joint_states (returning
+        None: nothing to publish now); None for either: the robot's side publishes it."""
+        self.robot, self.config, self.joints = robot, config, joints
         self.diagnostic_name = self.get_name() + ROBOT_STATUS
         self.refused = {"wrong_slice": 0, "bad_cmd_vel": 0, "missed_slices": 0}
         self.inputs = InputGuard(self)
@@ -109,6 +131,15 @@ class RobotNode(Node):
         self.pub_diag = self.create_publisher(
             DiagnosticArray, DIAGNOSTICS, STREAM_QOS, event_callbacks=QUIET
         )
+        if joints is not None:
+            self.pub_joints = self.create_publisher(
+                JointState, JOINT_STATES, STREAM_QOS, event_callbacks=QUIET
+            )
+        if description is not None:
+            self.pub_description = self.create_publisher(
+                String, ROBOT_DESCRIPTION, LATCHED_QOS, event_callbacks=QUIET
+            )
+            self.pub_description.publish(String(data=description))
         self.create_subscription(StepCommand, STEP_COMMAND, self.on_step_command, COMMAND_QOS)
         twist = TwistStamped if config.cmd_vel_stamped else Twist
         self.create_subscription(twist, CMD_VEL, self.on_cmd_vel, COMMAND_QOS)
@@ -185,6 +216,16 @@ class RobotNode(Node):
             self.pub_tf.publish(TFMessage(transforms=[tf]))
         if self.pub_markers.get_subscription_count():
             self.pub_markers.publish(conversions.markers(state, self.outlines, stamp, c.base_frame))
+        self.publish_joints(stamp)
+
+    def publish_joints(self, stamp=None) -> None:
+        """The robot's joints on joint_states, when someone subscribes and the robot tells them
+        (a robot with a control loop calls this at every control step)."""
+        if self.joints is not None and self.pub_joints.get_subscription_count():
+            joints = self.joints()
+            if joints is not None:
+                stamp = stamp or self.get_clock().now().to_msg()
+                self.pub_joints.publish(conversions.joint_state_msg(joints, stamp))
 
     def refuse(self, counter: str, message: str) -> None:
         """Count a refused input of the node's own (the core counts rejected commands)."""
@@ -230,10 +271,27 @@ class SimNode(RobotNode):
         terrain = self.create_publisher(OccupancyGrid, TERRAIN, LATCHED_QOS, event_callbacks=QUIET)
         stamp = self.get_clock().now().to_msg()
         terrain.publish(conversions.terrain_to_msg(hexapod.terrain, stamp, config.odom_frame))
-        self.start(hexapod, config)
+        description, legs = read_description(config.robot_description)
+
+        def joints() -> JointStates | None:
+            state = hexapod.observe()
+            return legs.kinematic(state.feet, state.lifted)
+
+        self.start(hexapod, config, description, joints)
         self.get_logger().info(
             f"up: {config.mode} mode, terrain {hexapod.params.terrain}, seed {config.seed}"
         )
+
+
+def read_description(path: str) -> tuple[str, Legs]:
+    """The URDF text of a robot node's ``robot_description`` parameter (empty: the freegait
+    hexapod's) and its legs; ValueError when it cannot be read or used."""
+    file = Path(path) if path else urdf_path()
+    try:
+        text = file.read_text()
+        return text, Legs(text)
+    except (OSError, DescriptionError) as exc:
+        raise ValueError(f"robot_description {file}: {exc}") from exc
 
 
 DIAGNOSTIC_NAME = "freegait_sim" + ROBOT_STATUS
