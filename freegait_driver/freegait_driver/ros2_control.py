@@ -27,6 +27,7 @@ from __future__ import annotations
 
 import threading
 import time
+from collections import deque
 from dataclasses import dataclass
 
 import numpy as np
@@ -146,8 +147,10 @@ class Ros2ControlJoints(Joints):
         self._index: np.ndarray | None = None  # where each of JOINT_NAMES is in the message
         self._error: str | None = None  # what made the joint states unusable
         self._feet: list[bool | None] = [None] * 6
-        self.lateness: list[float] = []
-        """The wall time between successive joint states [s], while the driver drives."""
+        self.gaps: deque[float] = deque(maxlen=1000)
+        """The wall time between the last successive joint states [s]."""
+        self.answers: deque[float] = deque(maxlen=1000)
+        """The wall time from the last joint states to the commands that answered them [s]."""
         self._last_wall: float | None = None
         self._targets: np.ndarray | None = None
         self.node.create_subscription(
@@ -240,7 +243,7 @@ class Ros2ControlJoints(Joints):
             self._state = JointStates(self._count * self.period, position, velocity, effort)
             now = time.monotonic()
             if self._last_wall is not None:
-                self.lateness.append(now - self._last_wall)
+                self.gaps.append(now - self._last_wall)
             self._last_wall = now
             self._changed.notify_all()
 
@@ -255,6 +258,8 @@ class Ros2ControlJoints(Joints):
             return self._state
 
     def command(self, position: np.ndarray) -> None:
+        if self._last_wall is not None:
+            self.answers.append(time.monotonic() - self._last_wall)
         self._targets = np.asarray(position, dtype=np.float64)
         values = self._targets[self._to_controller].tolist()
         if self.params.controller == "forward_command_controller":
@@ -325,14 +330,14 @@ class Ros2ControlJoints(Joints):
             return np.array(self._feet, dtype=bool)
 
     def status(self) -> dict[str, float | int]:
-        """The joint states' timing: their count and the wall time between successive ones."""
-        gaps = np.array(self.lateness[-1000:]) if self.lateness else np.zeros(1)
-        return {
-            "joint_states": self._count,
-            "joint_state_gap_median_s": float(np.median(gaps)),
-            "joint_state_gap_p95_s": float(np.percentile(gaps, 95)),
-            "joint_state_gap_max_s": float(gaps.max()),
-        }
+        """The timing of the last 1000 joint states: the wall time between successive ones, and
+        from one to the command that answered it (median, 95th percentile, largest) [s]."""
+        out: dict[str, float | int] = {"joint_states": self._count}
+        for name, values in (("joint_state_gap", self.gaps), ("answer", self.answers)):
+            v = np.array(values) if values else np.zeros(1)
+            out |= {f"{name}_median_s": float(np.median(v)), f"{name}_p95_s":
+                    float(np.percentile(v, 95)), f"{name}_max_s": float(v.max())}  # fmt: skip
+        return out
 
     def close(self) -> None:
         self._stop.set()

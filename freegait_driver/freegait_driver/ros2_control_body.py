@@ -50,6 +50,9 @@ from freegait_msgs.params import param
 from freegait_sim.hexapod import HexapodParams
 
 GROUND_TRUTH = "ground_truth"
+STREAM = 5
+"""Ticks without a new command after which the commands count as paused (a driver between
+slices), not late."""
 DIAGNOSTIC_NAME = "ros2_control_body: body"
 
 
@@ -127,9 +130,9 @@ class BodyNode(Node):
         self._trajectory: tuple[float, np.ndarray, list] | None = None  # (came at, from, points)
         self._lock = threading.Lock()
         self.ticks = self.fresh = 0  # ticks, and those with a command new since the tick before
+        self.reused = 0  # ticks inside a stream of commands that had no new one: a late command
         self._new = False
         self._since = 0  # ticks since the last command
-        self.longest_without = 0
         topic_based = c.interface == "topic_based"
         states = "robot_joint_states" if topic_based else JOINT_STATES
         self.pub_states = self.create_publisher(
@@ -200,12 +203,15 @@ class BodyNode(Node):
         with self._lock:
             if self._trajectory is not None:
                 came, start, points = self._trajectory
-                self.target = follow(points, start, self.body.data.time - came)
+                # the target for the period this tick steps: where the trajectory is at its end
+                ahead = self.body.data.time + self.config.control_period - came
+                self.target = follow(points, start, ahead)
             target, new, self._new = self.target, self._new, False
         self.ticks += 1
         self.fresh += int(new)
+        if new and 0 < self._since <= STREAM:
+            self.reused += self._since  # commands were coming, one per tick, and one came late
         self._since = 0 if new else self._since + 1
-        self.longest_without = max(self.longest_without, self._since)
         self.joints.command(target)
         self.joints.step()
         stamp = self.get_clock().now().to_msg()
@@ -233,7 +239,7 @@ class BodyNode(Node):
             "simulated time [s]": round(self.body.data.time, 3),
             "ticks": self.ticks,
             "ticks with a new command": self.fresh,
-            "most ticks without a new command": self.longest_without,
+            "ticks in a stream of commands without a new one": self.reused,
             "falls": s.falls,
             "smallest stability margin [m]": s.min_margin,
             "largest tilt [rad]": s.max_tilt,

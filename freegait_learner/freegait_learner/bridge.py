@@ -14,8 +14,9 @@ driver measured through the bridge (leg odometry, its reward), the body's true a
 ground-truth pose along each slice's heading), the in-process advance (the body's pose), falls
 and driver stops on either side; and the bridge's timing: the wall time of a slice against its
 duration over the realtime factor, the gaps between the joint states the driver received
-(median, 95th percentile, largest) and the control ticks of the body that had no new command
-(their share, and the most in a row).
+(median, 95th percentile, largest), from each to the command that answered it, and the share of
+the commands streamed (one a control tick) that came too late for their tick (the body's ticks
+that reused the one before).
 """
 
 from __future__ import annotations
@@ -48,6 +49,15 @@ from freegait_msgs.msg import LegStates, Reward, StepCommand
 
 SLICE = MujocoHardwareParams.slice_duration + MujocoHardwareParams.landing_duration
 """A slice's duration on the body, its landing included [s]."""
+QUANTILES = ("median", "p95", "max")
+"""The driver's timing figures of each run (ros2_control.Ros2ControlJoints.status)."""
+
+
+def spread(values: np.ndarray) -> str:
+    """Runs' (median, p95, largest) [ms] as one: the median of the medians, the largest p95
+    and the largest of all."""
+    median, p95, top = np.nanmedian(values[:, 0]), np.nanmax(values[:, 1]), np.nanmax(values[:, 2])
+    return f"{median:.1f}, {p95:.1f}, {top:.1f}"
 
 
 def _executable(package: str, name: str) -> str:
@@ -180,13 +190,10 @@ def through_bridge(name: str, seed: int, slices: int, rules: str | None, args, d
         "why": next((line for line in driver_out.splitlines() if "stopped:" in line), ""),
         "falls": int(body_diag.get("falls", 0)),
         "wall": wall,
-        "gaps": [
-            float(driver_diag.get(f"joint_state_gap_{q}_s", "nan"))
-            for q in ("median", "p95", "max")
-        ],
-        "ticks": int(body_diag.get("ticks", 0)),
+        "gaps": [float(driver_diag.get(f"joint_state_gap_{q}_s", "nan")) for q in QUANTILES],
+        "answers": [float(driver_diag.get(f"answer_{q}_s", "nan")) for q in QUANTILES],
         "fresh": int(body_diag.get("ticks with a new command", 0)),
-        "without": int(body_diag.get("most ticks without a new command", 0)),
+        "reused": int(body_diag.get("ticks in a stream of commands without a new one", 0)),
     }
 
 
@@ -216,8 +223,9 @@ def main(argv: list[str] | None = None) -> int:
     print("| strategy | bridge: driver's advance [mm/slice] | bridge: true advance | in-process "
           "advance | bridge / in-process (true) | falls: bridge, in-process | driver stopped: "
           "bridge, in-process | wall time a slice / its duration | joint-state gaps [ms]: "
-          "median, p95, largest | ticks without a new command: share, most in a row |")  # fmt: skip
-    print("| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |")
+          "median, p95, largest | from a joint state to its command [ms]: median, p95, largest | "
+          "late commands (of the commands streamed) |")  # fmt: skip
+    print("| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |")
     for name in args.strategies:
         bridged, inside = [], []
         for k, seed in enumerate(seeds):
@@ -235,9 +243,9 @@ def main(argv: list[str] | None = None) -> int:
                                                  (inside, "measured")))  # fmt: skip
         wall = np.concatenate([b["wall"] for b in bridged]) / (SLICE / args.realtime_factor)
         gaps = np.array([b["gaps"] for b in bridged]) * 1000
-        share = sum(b["ticks"] - b["fresh"] for b in bridged) / max(
-            sum(b["ticks"] for b in bridged), 1
-        )
+        answers = np.array([b["answers"] for b in bridged]) * 1000
+        reused = sum(b["reused"] for b in bridged)
+        late = reused / max(reused + sum(b["fresh"] for b in bridged), 1)
         print(f"| {name} | {measured.mean():.2f} ± {measured.std():.2f} | {true.mean():.2f} ± "
               f"{true.std():.2f} | {own.mean():.2f} ± {own.std():.2f} | "
               f"{(true / own).mean():.3f} ({(true / own).min():.3f} to {(true / own).max():.3f}) | "
@@ -245,9 +253,7 @@ def main(argv: list[str] | None = None) -> int:
               f"{sum(b['stopped'] for b in bridged)} of {len(bridged)}, "
               f"{sum(i['stopped'] for i in inside)} of {len(inside)} | "
               f"{np.median(wall):.2f} (p95 {np.percentile(wall, 95):.2f}) | "
-              f"{np.nanmedian(gaps[:, 0]):.1f}, {np.nanmax(gaps[:, 1]):.1f}, "
-              f"{np.nanmax(gaps[:, 2]):.1f} | "
-              f"{share:.1%}, {max(b['without'] for b in bridged)} |")  # fmt: skip
+              f"{spread(gaps)} | {spread(answers)} | {late:.2%} |")  # fmt: skip
     return 0
 
 
