@@ -6,8 +6,11 @@ holds its cap of mu = 3000 rules by then): a run of ``--slices`` slices minus a 
 slices of the same seed, best of ``--repeats``, on the paper's random-heading scenario. It
 includes the simulated robot, as the loop does. Memory is what the agent has learned: the rule
 arrays, or the Q table's rows. Each learner is measured on each feature set (``features``). The
+row before the last is the ``learned`` strategy acting alone (no learning), as the gait node
+does, on the rules the first learner row ended with (at the cap), over the same slices. The
 last row is ccn on the MuJoCo body (freegait_driver.mujoco_hardware) instead of the kinematic
-model: its slices after ``--body-warmup`` of ``--body-slices``, best of ``--repeats``.
+model: its slices after ``--body-warmup`` of ``--body-slices``, best of ``--repeats``, also in
+slices per second and as a realtime factor (the body's time per wall-clock time).
 """
 
 from __future__ import annotations
@@ -27,6 +30,7 @@ from freegait_learner.experiment import (
     make_robot,
     run,
 )
+from freegait_learner.learned import Learned
 from freegait_learner.partial_rules import FEATURES, PartialRuleLearner, RuleSet
 
 
@@ -64,8 +68,9 @@ def measure(
     agents: dict[str, dict] | None = None,
 ) -> list[dict]:
     """One row per gait (each learner on each feature set): ``name``, ``seconds`` per slice,
-    ``rules``, ``bytes`` (None for ccn); the last, ccn on the MuJoCo body over ``body`` =
-    (slices, warm-up). ``agents``: each learner's parameters other than its defaults
+    ``rules``, ``bytes`` (None for ccn), a learner's ``learner`` as its run ended; the last, ccn
+    on the MuJoCo body over ``body`` = (slices, warm-up), with the body's ``simulated`` seconds
+    per slice. ``agents``: each learner's parameters other than its defaults
     (``experiment.agents_of``)."""
     agents = agents or {}
     scenario = SCENARIOS["headings"]
@@ -81,15 +86,30 @@ def measure(
         )
         rules, size = learned_bytes(result.learner)
         name = f"{agent}, {kind} features"
-        rows.append({"name": name, "seconds": seconds, "rules": rules, "bytes": size})
+        rows.append({"name": name, "seconds": seconds, "rules": rules, "bytes": size,
+                     "learner": result.learner})  # fmt: skip
+
+    # the learned strategy acting, as the gait node does, on the rules the first learner ended
+    # with (at the cap), the robot and the rest as in ccn's row
+    learner = rows[1]["learner"]
     seconds, _ = per_slice(
-        lambda n: run("ccn", scenario, seed, n, hexapod=make_robot("mujoco", scenario)),
-        *body,
+        lambda n: run(Learned.fixed(learner.rules, learner.params), scenario, seed, n),
+        slices,
+        warmup,
         repeats,
     )
-    rows.append(
-        {"name": "ccn on the MuJoCo body", "seconds": seconds, "rules": None, "bytes": None}
-    )
+    rows.append({"name": "learned strategy, acting on the paper features' partial rules",
+                 "seconds": seconds, "rules": len(learner.rules), "bytes": None})  # fmt: skip
+
+    def walk_body(n: int):
+        robot = make_robot("mujoco", scenario)
+        run("ccn", scenario, seed, n, hexapod=robot)
+        return robot
+
+    seconds, robot = per_slice(walk_body, *body, repeats)
+    simulated = robot.hardware.body.data.time / body[0]  # its settling at the start included
+    rows.append({"name": "ccn on the MuJoCo body", "seconds": seconds, "rules": None,
+                 "bytes": None, "simulated": simulated})  # fmt: skip
     return rows
 
 
@@ -133,6 +153,10 @@ def main(argv: list[str] | None = None) -> int:
     print(f"slices {args.warmup}..{args.slices - 1}, seed {args.seed}, best of {args.repeats}, "
           f"the learners' defaults except: {changed(args)}")  # fmt: skip
     print("\n".join(table(rows, args.period)))
+    body = rows[-1]
+    print(f"\nthe MuJoCo body: {1 / body['seconds']:.1f} slices/s in-process, each "
+          f"{body['simulated']:.2f} s of its time: {body['simulated'] / body['seconds']:.1f} x "
+          "realtime")  # fmt: skip
     return 0
 
 

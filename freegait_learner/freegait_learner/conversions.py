@@ -73,6 +73,9 @@ _FIELDS = {
 }
 
 
+_VALUES = ("q", "e", "i", "updates")
+"""The rule set arrays an update changes (the views and commands stay)."""
+
 PENDING = 100
 """Increments a mirror keeps while it waits for the ones before them (the depth of RULES_QOS)."""
 
@@ -124,8 +127,15 @@ class RuleMirror:
             attr: np.asarray(getattr(msg, field), dtype=_dtype(attr))
             for field, (attr, _) in _FIELDS.items()
         }
+        old = self.rules
+        if not msg.snapshot and not msg.removed_ids:
+            at = np.minimum(np.searchsorted(old.ids, ids), len(old) - 1)
+            if np.array_equal(old.ids[at], ids):  # only values changed, of rules held: in
+                for attr in _VALUES:  # place, so that their situations' rules stay known
+                    getattr(old, attr)[at] = cols[attr]
+                self._params(msg)
+                return
         if not msg.snapshot:  # keep the rules neither changed nor removed, add the changed ones
-            old = self.rules
             keep = ~np.isin(old.ids, np.concatenate([ids, np.array(msg.removed_ids, np.int64)]))
             ids = np.concatenate([old.ids[keep], ids])
             cols = {a: np.concatenate([getattr(old, a)[keep], col]) for a, col in cols.items()}
@@ -137,6 +147,10 @@ class RuleMirror:
             next_id=int(ids.max()) + 1,
             features=msg.features,
         )
+        self._params(msg)
+
+    def _params(self, msg: RuleSetMsg) -> None:
+        """The evaluation's parameters, the slice and the stamp of the message taken."""
         self.params = PartialRuleParams(
             beta=msg.beta, eta=msg.eta, **{name: getattr(msg, name) for name in EVALUATION}
         )

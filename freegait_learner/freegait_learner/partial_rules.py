@@ -15,7 +15,7 @@ with an action when ``action & command_mask == command_values``.
 from __future__ import annotations
 
 from collections.abc import Hashable, Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 import numpy as np
 
@@ -27,6 +27,9 @@ from freegait_msgs.robot import CIRCUIT, STABLE_UP_MASKS, clockwise_neighbour
 
 ACTIONS = np.array(STABLE_UP_MASKS, dtype=np.int64)
 """The 18 valid actions as 6-bit up masks."""
+KEPT_SITUATIONS = 256
+"""At most this many situations' active rules are kept between changes of the rule set
+(``RuleSet.situation_rules``)."""
 
 
 @dataclass(frozen=True)
@@ -242,6 +245,9 @@ class RuleSet:
     next_id: int
     features: str = "paper"
     """The feature set the views test (``FEATURES``)."""
+    _situations: dict = field(default_factory=dict, init=False, repr=False, compare=False)
+    """``situation_rules`` of the situations asked about since a rule was last added or removed:
+    what each slice asks again (the tripod's two phases are 98 % of its slices)."""
 
     ARRAYS = ("view_mask", "view_values", "command_mask", "command_values", "q", "e", "i",
               "updates", "ids")  # fmt: skip
@@ -268,6 +274,30 @@ class RuleSet:
     def active(self, situation: int) -> np.ndarray:
         """shape (N,): rules whose view holds in ``situation``."""
         return (situation & self.view_mask) == self.view_values
+
+    def situation_rules(self, situation: int, which: str | int = "active") -> tuple:
+        """Rules active in ``situation``: their rows (ascending) and their ``accordance`` with
+        each action, shape (18, rows) (one row an action: numpy reduces along it fastest);
+        ``which``: "active", all of them; "winners", those that
+        can win an action (a command, or the empty rule: ``command_winners``); an up mask
+        ``free``, those whose command sets every leg of it (``supported``). They stay the same
+        until a rule is added or removed, and are kept until then (at most ``KEPT_SITUATIONS``
+        situations)."""
+        kept = self._situations.get(situation)
+        if kept is None:
+            if len(self._situations) >= KEPT_SITUATIONS:
+                self._situations.clear()
+            rows = np.flatnonzero(self.active(situation))
+            ok = np.ascontiguousarray(self.accordance(rows).T)
+            kept = self._situations[situation] = {"active": (rows, ok)}
+        if which not in kept:
+            rows, ok = kept["active"]
+            if which == "winners":
+                keep = (self.command_mask[rows] != 0) | (rows == 0)
+            else:
+                keep = (self.command_mask[rows] & which) == which
+            kept[which] = (rows[keep], np.ascontiguousarray(ok[:, keep]))
+        return kept[which]
 
     def accordance(self, rows: np.ndarray, actions: np.ndarray = ACTIONS) -> np.ndarray:
         """shape (len(rows), len(actions)): the command of the rule at ``rows[k]`` is part of
@@ -308,6 +338,7 @@ class RuleSet:
         self.updates = np.concatenate([self.updates, np.zeros(n, dtype=np.int64)])
         self.ids = np.concatenate([self.ids, np.arange(self.next_id, self.next_id + n)])
         self.next_id += n
+        self._situations.clear()
 
     def remove(self, rows: np.ndarray) -> None:
         """Drop the rules at ``rows`` (never initial ones)."""
@@ -316,6 +347,7 @@ class RuleSet:
         keep[rows] = False
         for name in self.ARRAYS:
             setattr(self, name, getattr(self, name)[keep])
+        self._situations.clear()
 
 
 @dataclass(frozen=True)
@@ -343,7 +375,12 @@ def valid(situation: int, params: PartialRuleParams) -> np.ndarray:
 
 def lifted_mask(situation: int) -> int:
     """The legs in the air in ``situation``, as an up mask (bit ``leg-1``)."""
-    return sum(1 << leg for leg in range(6) if situation >> (2 * leg) & 1)
+    return LIFTED[situation & 0xFFF]
+
+
+LIFTED = [sum(1 << leg for leg in range(6) if s >> (2 * leg) & 1) for s in range(1 << 12)]
+"""``lifted_mask`` of each of the paper's 4096 situations (the lifted bits, the even ones of the
+first 12, are the same in every feature set)."""
 
 
 def supported(
@@ -355,11 +392,8 @@ def supported(
     the legs on the ground); an action is left when that is at least ``params.support`` times
     the best-supported candidate's. Where no rule singles out any candidate, every one is left."""
     free = 0b111111 & ~lifted_mask(situation) if params.descend else 0b111111
-    rows = np.flatnonzero(rules.active(situation))
-    rows = rows[(rules.command_mask[rows] & free) == free]
-    support = np.max(
-        np.where(rules.accordance(rows), rules.updates[rows, None], 0), axis=0, initial=0
-    )
+    rows, ok = rules.situation_rules(situation, free)
+    support = np.max(np.where(ok, rules.updates[rows], 0), axis=1, initial=0)
     best = support[candidates].max()
     return candidates & (support >= params.support * best) if best else candidates
 
@@ -370,18 +404,18 @@ def ranked(rules: RuleSet, situation: int, params: PartialRuleParams, depth: int
     where it has fewer. Row 0 of the result are the winners (SPEC §3); with ``pessimism`` k > 1,
     once ``consolidating``, each action's winner is the rule of lowest q among its k most relevant
     (the first of them on a tie)."""
-    rows = np.flatnonzero(rules.active(situation))
-    if params.command_winners:
-        rows = rows[(rules.command_mask[rows] != 0) | (rows == 0)]
-    rows = rows[np.lexsort((rows, rules.blended_error(params, rows)))]
-    ok = rules.accordance(rows)
+    rows, ok = rules.situation_rules(situation, "winners" if params.command_winners else "active")
+    # each action's rules by their blended error, the others out of reach: the first minimum
+    # of a column is the most relevant rule, the oldest (lowest row) of those tied
+    error = np.where(ok, rules.blended_error(params, rows), np.inf)
     actions = np.arange(len(ACTIONS))
     pessimism = params.pessimism if params.pessimism > 1 and consolidating(rules, params) else 0
     out = np.zeros((max(depth, pessimism), len(ACTIONS)), dtype=np.int64)
-    for k in range(len(out)):  # each action's first rule in order, then struck off for the next
-        first = np.argmax(ok, axis=0)
-        out[k] = np.where(ok[first, actions], rows[first], 0)
-        ok[first, actions] = False
+    for k in range(len(out)):  # each action's most relevant rule, then struck off for the next
+        first = np.argmin(error, axis=1)
+        out[k] = np.where(np.isfinite(error[actions, first]), rows[first], 0)
+        if k + 1 < len(out):
+            error[actions, first] = np.inf
     if pessimism:
         out[0] = out[np.argmin(rules.q[out[:pessimism]], axis=0), actions]
     return out[:depth]
@@ -413,8 +447,7 @@ def evaluate(
     ``explore=False``, or rules that are ``consolidating``, take the winners' q (what the rules
     have learned; ``rng`` is not drawn from); consolidating with ``support``, only the actions
     ``supported`` are candidates."""
-    top = ranked(rules, situation, params, 3 if params.tie_break else 1)
-    w = top[0]
+    w = winners(rules, situation, params)
     guesses = rules.q[w].copy()
     if explore and not consolidating(rules, params):
         unique, index = np.unique(w, return_inverse=True)
@@ -426,10 +459,12 @@ def evaluate(
     if params.support and consolidating(rules, params):
         candidates = supported(rules, situation, params, candidates)
     guesses[~candidates] = -np.inf
-    if params.tie_break:  # lexsort: the last key is the primary one
+    best = np.flatnonzero(guesses == guesses.max())
+    if params.tie_break and len(best) > 1:  # lexsort: the last key is the primary one
+        top = ranked(rules, situation, params, 3)
         action = int(np.lexsort([*(rules.q[row] for row in top[:0:-1]), guesses])[-1])
     else:
-        action = int(np.argmax(guesses))
+        action = int(best[0])
     return Evaluation(winners=w, guesses=guesses, action=action)
 
 
@@ -495,8 +530,8 @@ class PartialRuleLearner:
         # r + gamma v(s') by default (n_step, average_values: freegait_learner.returns)
         target = part + self.returns.discount * float(np.max(self.values(next_situation)))
         self.target = target
-        rows = np.flatnonzero(r.active(situation))
-        rows = rows[r.accordance(rows, ACTIONS[[action]])[:, 0]]
+        rows, ok = r.situation_rules(situation)
+        rows = rows[ok[action]]
         eps = r.blended_error(p, rows)
         # the prediction: the executed action's winner, the most relevant of these rows that can
         # win (with command_winners, not a rule with an empty command but the empty rule)

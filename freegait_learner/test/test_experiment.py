@@ -210,8 +210,15 @@ def test_benchmark_rows_at_the_rule_cap():
     )
     names = [f"{agent}, {kind} features" for agent in ("partial_rules", "q_learning")
              for kind in ("paper", "margins")]  # fmt: skip
-    assert [r["name"] for r in rows] == ["ccn (hand-coded)", *names, "ccn on the MuJoCo body"]
-    by = dict(zip(names, rows[1:-1], strict=True))
+    acting = "learned strategy, acting on the paper features' partial rules"
+    assert [r["name"] for r in rows] == [
+        "ccn (hand-coded)",
+        *names,
+        acting,
+        "ccn on the MuJoCo body",
+    ]
+    by = dict(zip(names, rows[1:-2], strict=True))
+    assert rows[-2]["rules"] == 400 and rows[-1]["simulated"] > 1.0  # a slice and its landing
     # times are figures to print, not to test: a machine's speed varies, and over this short
     # window the difference of two runs that gives a time per slice can come out negative
     assert all(math.isfinite(r["seconds"]) for r in rows)
