@@ -63,6 +63,8 @@
     contact_memory: 0.05
     # Where a robot has no foot sensors: a landing foot has found the ground once the vertical force its joints' measured efforts imply exceeds this [N] (a foot of the standing freegait hexapod carries about 3 N; docs/hardware.md, "Without foot contact sensors").
     contact_load: 0.5
+    # Carry each standing foot's centre by how far its sphere rolls over the floor, so that the body goes where the plan takes it (our choice; off: the plan's points are the centres, and the MuJoCo body walks 5 % further than planned; docs/hardware.md).
+    rolling: true
     # Period of the legs' control (new joint targets from the inverse kinematics) and of the measurements [s] (a servo bus's 100 Hz; a ros2_control robot: its controller manager's update period).
     control_period: 0.01
     # Tilt of the body beyond which it counts as a fall [rad] (our choice: about 30 deg).

@@ -79,6 +79,12 @@ class JointHardwareParams(SimHardwareParams):
         'freegait hexapod carries about 3 N; docs/hardware.md, "Without foot contact '
         'sensors").',
     )
+    rolling: bool = param(
+        True,
+        "Carry each standing foot's centre by how far its sphere rolls over the floor, so that "
+        "the body goes where the plan takes it (our choice; off: the plan's points are the "
+        "centres, and the MuJoCo body walks 5 % further than planned; docs/hardware.md).",
+    )
     control_period: float = param(
         0.01,
         "Period of the legs' control (new joint targets from the inverse kinematics) and of the "
@@ -199,11 +205,14 @@ class JointHardware(Hardware):
         self._down = ~plan.observe().lifted  # without sensors: the feet on the ground
         self._pose_estimate = (self.plan.position.copy(), self.plan.yaw)  # where odometry has it
         self.targets = self._planned()
+        self._roll = np.zeros((6, 2))  # each foot's centre beside the plan's point (_rolled)
+        self._commanded = legs.inverse(self.targets)  # the joint targets last commanded
         self._take_posture()
         self.joints.begin_slice()
         self._move(SETTLE, self.targets)
         self._start = self._pose()
-        self._start_feet = self._feet()
+        self._start_joints = self.joints.read().position
+        self._start_feet = self.legs.forward(self._start_joints)
         self._supporting = ~self.plan.observe().lifted
         self._heading = 0.0
         self._cut = 0.0  # the plan's unblocked advance minus its advance [m]
@@ -257,8 +266,9 @@ class JointHardware(Hardware):
         path = start + smooth(tau[:, :, None]) * (end - start)
         if swing is not None:
             path[:, swing, 2] = self.floor + self.params.step_height * smooth(4.0 * tau)
-        angles = self.legs.inverse(path).reshape(controls, -1)
-        self.targets = end
+        angles = self.legs.inverse(path + self._rolled(path, start, end, swing, tau))
+        angles = angles.reshape(controls, -1)
+        self.targets, self._commanded = end, angles[-1]
         self.joints.motion(angles)
         for target in angles:
             self.joints.command(target)
@@ -268,6 +278,30 @@ class JointHardware(Hardware):
             if self.on_joints is not None:
                 self.on_joints()
 
+    def _rolled(self, path, start, end, swing, tau) -> np.ndarray:
+        """shape (controls, 6, 3): where each foot's centre is carried beside the plan's point
+        along ``path`` (``rolling``): a foot on the floor from ``start`` to ``end`` rolls, and is
+        carried by how far its sphere has rolled since it came down, so that it stands where the
+        plan has it and the body goes where the plan takes it; a foot that leaves the floor or
+        comes down sheds what it had rolled on the way."""
+        offset = np.zeros_like(path)
+        offset[..., :2] = self._roll
+        if not self.params.rolling:
+            return offset
+        standing = (np.abs(start[:, 2] - self.floor) < 1e-9) & (
+            np.abs(end[:, 2] - self.floor) < 1e-9
+        )
+        if swing is not None:
+            standing &= ~swing
+        offset[:, ~standing, :2] *= 1.0 - smooth(tau)[:, :, None]
+        if standing.any():  # how far each stance foot rolls, from the plan's angles
+            angles = self.legs.inverse(path + offset)
+            before = np.concatenate([self._commanded.reshape(1, 6, 3), angles[:-1]])
+            rolled = np.cumsum(self.legs.rolling(before, angles), axis=0)
+            offset[:, standing, :2] += rolled[:, standing]
+        self._roll = offset[-1, :, :2]
+        return offset
+
     def _take_posture(self) -> None:
         """Carry the feet to the plan's first posture, where they stand away from it: a tripod at
         a time, lifted, carried through the air and landed (nothing moves where they stand
@@ -275,7 +309,7 @@ class JointHardware(Hardware):
         off = np.hypot(*(self._feet() - self.targets)[:, :2].T) > POSTURE_TOLERANCE
         if not off.any():
             return
-        self.targets = self._feet()  # from where the feet are
+        self.targets, self._commanded = self._feet(), self.joints.read().position  # from there
         for tripod in TRIPODS:
             legs = np.zeros(6, dtype=bool)
             legs[[leg - 1 for leg in tripod]] = True
@@ -329,7 +363,8 @@ class JointHardware(Hardware):
         their landing points, over ``slice_duration``."""
         self._begin()
         self._start, self._heading = self._pose(), self.plan.observe().heading
-        self._start_feet = self._feet()
+        self._start_joints = self.joints.read().position
+        self._start_feet = self.legs.forward(self._start_joints)
         _, advance, _, _, info = self.plan.lift(legs)
         self._cut = float(info["unblocked_advance"] - advance)
         self.planned = float(advance)  # the kinematic model's advance for the same command
@@ -352,7 +387,9 @@ class JointHardware(Hardware):
             dyaw = (yaw1 - yaw0 + math.pi) % (2.0 * math.pi) - math.pi
         else:
             stood = self._supporting & self._contact(self.joints.read().time)
-            before, after = self._start_feet[stood, :2], self._feet()[stood, :2]
+            now = self.joints.read().position
+            rolled = self.legs.rolling(self._start_joints, now)[stood]  # the feet rolled too
+            before, after = self._start_feet[stood, :2] + rolled, self._feet()[stood, :2]
             dx, dy, dyaw = leg_odometry(before, after)
             (px, py), yaw = self._start
             c, s = math.cos(yaw), math.sin(yaw)

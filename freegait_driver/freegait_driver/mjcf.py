@@ -37,12 +37,18 @@ HEADER = """<!--
   edit the URDF, or mjcf.py for what follows, and run it again. Body frame REP 103: x forward,
   y left, z up; SI units, angles in degrees (compiler).
 
-  MuJoCo's own (freegait_driver/freegait_driver/mjcf.py): each joint carries a servo's reflected
-  rotor inertia (armature 0.005 kg m^2) and is driven by a position actuator, stiffness 20 N m /
-  rad, torque limited to the URDF's effort (1.5 N m, the stall torque of a Dynamixel AX-12A
-  class servo at 12 V, from its data sheet), with the URDF's damping, the servo's position loop
-  (0.6 N m s / rad, our choice: about critical, 2 sqrt(20 * 0.005) = 0.63; with a bare friction
-  of 0.05 the legs rang at 10 Hz and a landing foot bounced the body off its feet). The feet's
+  The servos by their data sheet (ROBOTIS AX-12A e-Manual, at 12 V: stall torque 1.5 N m,
+  no-load speed 59 rpm = 6.18 rad/s; no gear backlash given, none modelled): each joint is
+  driven by a position actuator, the servo's position loop, its torque limited to the URDF's
+  effort, the stall torque, and the joint carries the URDF's damping, the stall torque over the
+  no-load speed (0.242718 N m s / rad, the motor's back EMF), so that the torque the servo gives
+  falls on the data sheet's speed-torque line, from 1.5 N m at rest to none at 6.18 rad/s
+  (freegait_driver/test/test_mujoco_hardware.py measures both on the model). MuJoCo's own
+  (freegait_driver/freegait_driver/mjcf.py): the servo's reflected rotor inertia (armature
+  0.005 kg m^2) and its position loop's gains (our choice): stiffness 20 N m / rad, and a
+  derivative 0.39 N m s / rad inside the torque limit, so that with the back EMF the loop is
+  critically damped, 2 sqrt(20 * 0.005) = 0.63 (on the back EMF alone the legs ring and, at
+  moments, fewer than three feet carry the body; docs/hardware.md). The feet's
   contacts are stiffer than MuJoCo's default (solref time constant 0.004 s, twice the timestep,
   against 0.02 s: a foot of 5 g under a tripod's load sank 2-3 mm into the floor), with a
   sliding friction of 1.0 (rubber foot pads on a floor). Only the feet and the body touch the
@@ -54,7 +60,7 @@ HEADER = """<!--
 
   <default>
     <joint type="hinge" armature="0.005"/>
-    <position kp="20" inheritrange="1"/>
+    <position kp="20" kv="0.39" inheritrange="1"/>
     <default class="link">
       <geom type="capsule" contype="0" conaffinity="0" rgba="0.3 0.3 0.35 1"/>
     </default>

@@ -102,7 +102,7 @@ def test_the_urdf_and_the_mujoco_model_agree_and_a_change_to_either_shows():
         ('<axis xyz="0 1 0"/>', '<axis xyz="0 -1 0"/>', "leg1_femur axis"),
         ('upper="2.792526803190927"', 'upper="2.7"', "leg1_tibia limits"),
         ('<mass value="0.005"/>', '<mass value="0.006"/>', "leg1_tibia_link mass"),
-        ('<dynamics damping="0.6"/>', '<dynamics damping="0.7"/>', "leg1_coxa damping"),
+        ('<dynamics damping="0.242718"/>', '<dynamics damping="0.5"/>', "leg1_coxa damping"),
     ]:
         found = disagreements(TEXT.replace(old, new, 1), model)
         assert found and found[0].startswith(where), (old, found)

@@ -6,11 +6,13 @@ import dataclasses
 import math
 from pathlib import Path
 
+import mujoco
 import numpy as np
 import pytest
 import yaml
 
 from freegait_driver.joint_hardware import smooth
+from freegait_driver.mujoco_body import Body
 from freegait_driver.mujoco_hardware import MujocoHardware, MujocoHardwareParams
 from freegait_driver.node import DriverConfig, implementations
 from freegait_driver.robot import DriverRobot, UnstableReadingError
@@ -61,8 +63,9 @@ def test_the_tripod_walks_the_body_on_random_headings_and_follows_the_plan():
     assert s.min_margin > -math.inf  # three feet or more carried the body at every control step
     assert robot.counters["falls"] == 0 and "run_min_margin_m" in robot.counters
     assert 0.05 < robot.counters["slice_min_height_m"] < 0.062  # it stands at 0.06 m
-    # the feet read from the body are where the plan put them, within 3 mm
-    assert np.abs(hardware.read().feet - plan.feet).max() < 0.003
+    # the feet read from the body are where the plan put them, within 4 mm (a standing foot is
+    # carried by how far it rolled: its centre stands a few mm beside the plan's point)
+    assert np.abs(hardware.read().feet - plan.feet).max() < 0.004
     assert is_stable(~hardware.read().contact)
 
 
@@ -100,14 +103,35 @@ def test_a_slice_too_fast_for_the_body_tips_it_and_the_driver_stops():
     assert hardware.plan.observe().slice < 60  # it stopped before the end
 
 
+def test_each_servo_turns_at_its_data_sheets_no_load_speed_and_holds_its_stall_torque():
+    # freegait_msgs/urdf/hexapod.urdf: the AX-12A's 1.5 N m stall torque and 59 rpm no-load
+    # speed. On the model, in the air without gravity: a coxa told to swing from one end of its
+    # range to the other pushes with the stall torque at rest and reaches the no-load speed.
+    body = Body()
+    m, d = body.model, body.data
+    m.opt.gravity[:] = 0.0
+    body.stand(np.zeros((6, 3)), height=1.0)  # legs out straight, far above the floor
+    coxa = 6  # leg 3's: joint index 2 * 3, its qpos and qvel in the body's order
+    d.ctrl[coxa] = math.radians(60)
+    d.qpos[body.qpos[coxa]] = d.ctrl[coxa] - math.radians(120)
+    mujoco.mj_forward(m, d)
+    assert d.actuator_force[coxa] == pytest.approx(1.5)  # the stall torque, at rest
+    top = 0.0
+    for _ in range(200):  # 0.4 s
+        mujoco.mj_step(m, d)
+        top = max(top, d.qvel[body.dof[coxa]])
+    assert top == pytest.approx(59 * 2 * math.pi / 60, rel=0.01)  # 6.18 rad/s
+
+
 def test_a_tenth_of_a_second_slice_asks_a_middle_coxa_for_more_speed_than_its_servo_has():
-    # docs/hardware.md, "Slices of 1 s": the fastest a joint turns is its torque limit against
-    # its damping, and a middle leg's 40 mm stride (about the tripod's advance a slice) sweeps
-    # its coxa through 0.84 rad, at a minimum-jerk peak of 1.875 times the mean speed
+    # docs/hardware.md, "The servos by their data sheet": the fastest a joint turns is its
+    # stall torque over its damping (the no-load speed), and a middle leg's 40 mm stride
+    # (about the tripod's advance a slice) sweeps its coxa through 0.84 rad, at a minimum-jerk
+    # peak of 1.875 times the mean speed
     hardware = MujocoHardware(MujocoHardwareParams())
     model = hardware.body.model
     top = float(model.actuator_forcerange[:, 1].min() / model.dof_damping[6:].max())
-    assert top == pytest.approx(2.5)  # rad/s
+    assert top == pytest.approx(6.18, rel=1e-5)  # rad/s
     feet = np.column_stack([hardware.nominal, np.full(6, hardware.floor)])
     back, front = feet.copy(), feet.copy()
     back[:, 0] -= 0.02
@@ -116,8 +140,8 @@ def test_a_tenth_of_a_second_slice_asks_a_middle_coxa_for_more_speed_than_its_se
     sweep = float(abs(angles[1, 2, 0] - angles[0, 2, 0]))  # leg 3's coxa
     assert sweep == pytest.approx(0.836, abs=0.001)
     peak = {t: 1.875 * sweep / t for t in (1.0, 0.1)}
-    assert peak[1.0] < top < peak[0.1] / 6  # 1.57 rad/s at 1 s slices, 15.7 at 0.1 s
-    assert 1.875 * sweep / top == pytest.approx(0.63, abs=0.01)  # the shortest slice it keeps up
+    assert peak[1.0] < top < peak[0.1] / 2.5  # 1.57 rad/s at 1 s slices, 15.7 at 0.1 s
+    assert 1.875 * sweep / top == pytest.approx(0.254, abs=0.002)  # the shortest it keeps up
 
 
 def test_a_motion_with_a_target_out_of_reach_is_refused_before_the_body_moves():
@@ -162,3 +186,44 @@ def test_it_is_installed_as_the_mujoco_hardware_and_its_yaml_has_every_parameter
         assert f.metadata["doc"] in text, f.name
     # the plan is the kinematic sim's
     assert {f.name for f in dataclasses.fields(HexapodParams)} <= set(params)
+
+
+def test_the_feet_forces_the_joints_efforts_imply_tell_loaded_feet_from_lifted_ones():
+    # docs/hardware.md, "Without foot contact sensors": a robot with no foot sensors senses a
+    # landing from its joints' efforts (Legs.foot_forces, the leg's own weight neglected)
+    hardware = MujocoHardware(MujocoHardwareParams(seed=1, **HEADINGS))
+    load = hardware.params.contact_load
+
+    def estimated() -> np.ndarray:
+        state = hardware.joints.read()
+        return hardware.legs.foot_forces(state.position, state.effort)[:, 2]
+
+    # standing: each foot's estimate is its contact force less about its leg's weight
+    below = hardware.body.contact_forces() - estimated()
+    assert np.all((below > 0.7) & (below < 1.0)) and np.all(estimated() > 2 * load)
+    # the tibia's effort alone does not tell: the tibias stand nearly vertical
+    tibia = np.abs(hardware.joints.read().effort.reshape(6, 3)[:, 2])
+    assert np.sum(tibia < 0.05) >= 4
+    # a tripod lifted 15 mm: its feet read the legs' weight, the others their load
+    end = hardware.targets.copy()
+    end[[0, 3, 4], 2] += 0.015
+    hardware._move(1.5, end)
+    force = estimated()
+    assert np.all(force[[0, 3, 4]] < 0.0) and np.all(force[[1, 2, 5]] > 2 * load)
+
+
+def test_the_feet_that_roll_are_carried_so_that_the_body_walks_as_planned():
+    # docs/hardware.md, "The 6 %": a standing foot's sphere turns with its tibia and rolls over
+    # the floor, carrying the body further than the plan of point feet; carried by their roll,
+    # the body advances as the plan does, slice by slice
+    ratio = {}
+    for rolling in (False, True):
+        hardware = MujocoHardware(MujocoHardwareParams(seed=1, rolling=rolling, **HEADINGS))
+        robot, measured, planned = DriverRobot(hardware), [], []
+        for k in range(40):
+            _, advance, *_ = robot.step([leg in TRIPODS[k % 2] for leg in range(1, 7)])
+            measured.append(advance)
+            planned.append(hardware.planned)
+        ratio[rolling] = sum(measured) / sum(planned)
+    assert ratio[False] > 1.03  # the body walks further than planned
+    assert abs(ratio[True] - 1.0) < 0.02

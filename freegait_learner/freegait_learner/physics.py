@@ -70,7 +70,7 @@ def walk(
     state, _ = robot.reset(seed=seed)
     strategy = strategy_of(name, rules_file, seed)
     measured, planned, stopped = [], [], False
-    start = time.perf_counter()
+    start, began = time.perf_counter(), robot.hardware.body.data.time
     try:
         for _ in range(slices):
             up = strategy.decide(state.slice, state.lifted, state.rear_margin).up
@@ -81,6 +81,7 @@ def walk(
         stopped = True
     seconds = time.perf_counter() - start
     safety = robot.hardware.safety
+    walked = robot.hardware.body.data.time - began  # the body's time over the slices [s]
     return {
         "measured": np.array(measured),
         "planned": np.array(planned),
@@ -89,6 +90,7 @@ def walk(
         "margin": safety.min_margin,
         "slip": safety.max_slip,
         "seconds": seconds,
+        "walked": walked,
     }
 
 
@@ -104,15 +106,17 @@ def kinematic_rate(scenario: str, seeds: range, slices: int) -> float:
     return len(seeds) * slices / (time.perf_counter() - start)
 
 
-def row(scenario: str, name: str, runs: list[dict]) -> str:
+def row(duration: float, scenario: str, name: str, runs: list[dict]) -> str:
     measured = np.array([r["measured"].mean() * 1000 for r in runs])
     planned = np.array([r["planned"].mean() * 1000 for r in runs])
     a = np.concatenate([r["measured"] for r in runs]) * 1000
     b = np.concatenate([r["planned"] for r in runs]) * 1000
     corr = float(np.corrcoef(a, b)[0, 1]) if a.std() > 0 and b.std() > 0 else math.nan
     margin = min(r["margin"] for r in runs)
+    per_second = sum(r["measured"].sum() for r in runs) / sum(r["walked"] for r in runs) * 1000
     return (
-        f"| {scenario} | {name} | {measured.mean():.2f} ± {measured.std():.2f} | "
+        f"| {duration:g} | {scenario} | {name} | {measured.mean():.2f} ± {measured.std():.2f} | "
+        f"{per_second:.1f} | "
         f"{planned.mean():.2f} ± {planned.std():.2f} | {corr:.3f} | {np.mean(a - b):+.2f} | "
         f"{sum(r['falls'] for r in runs)} | {sum(r['stopped'] for r in runs)} of {len(runs)} | "
         f"{margin * 1000:.1f} | {max(r['slip'] for r in runs) * 1000:.1f} |"
@@ -129,31 +133,32 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument(
         "--slice-duration",
         type=float,
-        default=MujocoHardwareParams.slice_duration,
-        help="duration of a slice on the body [s]",
+        nargs="+",
+        default=[MujocoHardwareParams.slice_duration],
+        help="durations of a slice on the body [s], each measured in turn",
     )
     parser.add_argument("--jobs", type=int, default=2, help="processes")
     args = parser.parse_args(argv)
     if "learned" in args.strategies and not args.rules:
         parser.error("the learned strategy needs --rules")
     seeds = range(args.seeds)
-    jobs = list(product(args.scenarios, args.strategies, seeds))
+    jobs = list(product(args.slice_duration, args.scenarios, args.strategies, seeds))
     with ProcessPoolExecutor(args.jobs) as pool:
-        work = [(n, sc, s, args.slices, args.rules, args.slice_duration) for sc, n, s in jobs]
+        work = [(n, sc, s, args.slices, args.rules, d) for d, sc, n, s in jobs]
         runs = list(pool.map(_walk, work))
     by = {}
-    for (scenario, name, _), one in zip(jobs, runs, strict=True):
-        by.setdefault((scenario, name), []).append(one)
+    for (duration, scenario, name, _), one in zip(jobs, runs, strict=True):
+        by.setdefault((duration, scenario, name), []).append(one)
     print(
-        f"MuJoCo body ({args.slice_duration:g} s slices), {args.seeds} seeds x {args.slices} "
-        "slices per run (a stopped run ends there)\n\n"
-        "| scenario | strategy | measured advance [mm/slice] | kinematic model, same commands "
-        "| correlation by slice | mean error [mm] | falls | driver stopped | smallest stability "
-        "margin [mm] | largest slip [mm] |\n| --- | --- | --- | --- | --- | --- | --- | --- | "
-        "--- | --- |"
+        f"MuJoCo body, {args.seeds} seeds x {args.slices} slices per run (a stopped run ends "
+        "there)\n\n"
+        "| slice [s] | scenario | strategy | measured advance [mm/slice] | advance per second of "
+        "the body [mm/s] | kinematic model, same commands | correlation by slice | mean error "
+        "[mm] | falls | driver stopped | smallest stability margin [mm] | largest slip [mm] |\n"
+        "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |"
     )
-    for (scenario, name), group in by.items():
-        print(row(scenario, name, group))
+    for (duration, scenario, name), group in by.items():
+        print(row(duration, scenario, name, group))
     body = sum(len(r["measured"]) for r in runs) / sum(r["seconds"] for r in runs)
     kinematic = kinematic_rate(args.scenarios[0], range(min(args.seeds, 3)), args.slices)
     print(

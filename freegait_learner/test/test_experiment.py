@@ -395,9 +395,11 @@ def test_the_harness_walks_and_learns_on_the_mujoco_body(capsys):
     assert physics_main(["--seeds", "1", "--slices", "6", "--strategies", "tripod",
                          "--scenarios", "headings", "--jobs", "1"]) == 0  # fmt: skip
     out = capsys.readouterr().out
-    cells = next(line for line in out.splitlines() if line.startswith("| headings | tripod"))
+    cells = next(line for line in out.splitlines() if line.startswith("| 1 | headings | tripod"))
     cells = [c.strip() for c in cells.strip("|").split("|")]
-    assert float(cells[2].split()[0]) > 20 and cells[6] == "0" and cells[7] == "0 of 1"
+    per_slice, per_second = float(cells[3].split()[0]), float(cells[4])
+    assert per_slice > 20 and cells[8] == "0" and cells[9] == "0 of 1"
+    assert 0.5 * per_slice < per_second < per_slice  # a slice takes the body over a second
     assert "the kinematic model" in out.splitlines()[-1]
 
 

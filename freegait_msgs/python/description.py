@@ -194,6 +194,20 @@ class Legs:
         return np.stack([self.hips[:, 0] + x * np.cos(yaw), self.hips[:, 1] + x * np.sin(yaw), z],
                         axis=-1)  # fmt: skip
 
+    def rolling(self, before: np.ndarray, after: np.ndarray) -> np.ndarray:
+        """shape (..., 6, 2): how far each foot sphere's centre rolls over the floor, in the plane
+        (body frame) [m], as its leg goes from the joint angles ``before`` to ``after`` (shapes
+        (..., 6, 3) or (..., 18)) with the foot on the ground and not slipping: the sphere turns
+        with the tibia, and a turn of its down-angle by d alpha about the leg's horizontal
+        cross axis carries its centre r d alpha outward along the leg (turning about the vertical
+        rolls nothing)."""
+        q0, q1 = (np.asarray(q, dtype=np.float64) for q in (before, after))
+        q0, q1 = ((q.reshape(*q.shape[:-1], 6, 3) if q.shape[-1] == 18 else q) * self._signs
+                  for q in (q0, q1))  # fmt: skip
+        turned = (q1[..., 1] + q1[..., 2]) - (q0[..., 1] + q0[..., 2])
+        yaw = self.mount_yaw + 0.5 * (q0[..., 0] + q1[..., 0])
+        return self.foot_radius * turned[..., None] * np.stack([np.cos(yaw), np.sin(yaw)], -1)
+
     def jacobian(self, angles: np.ndarray) -> np.ndarray:
         """shape (6, 3, 3): each foot's motion per joint motion at ``angles`` (shape (6, 3) or
         (18,)), d foot[i] / d angle[j] (numerically)."""

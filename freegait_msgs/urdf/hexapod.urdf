@@ -27,9 +27,11 @@
   battery, electronics: a 0.15 x 0.11 x 0.024 m box) and one servo-class 55 g mass per leg
   segment (a capsule of the link's length and radius: its inertia is the capsule's, as MuJoCo
   computes it), a 5 g foot sphere, 1.82 kg in all. Each joint is driven by a servo of the
-  Dynamixel AX-12A class: effort 1.5 N m (its stall torque at 12 V), velocity 6.18 rad/s (its
-  no-load speed, 59 rpm), from its data sheet; damping 0.6 N m s / rad, its position loop's (our
-  choice, about critical for the MuJoCo body's stiffness 20 N m / rad and rotor inertia 0.005 kg m^2).
+  Dynamixel AX-12A class, by its data sheet (ROBOTIS AX-12A e-Manual, at 12 V): effort 1.5 N m,
+  its stall torque; velocity 6.18 rad/s, its no-load speed (59 rpm); damping 0.242718 N m s /
+  rad, their ratio: a DC motor's torque falls on a line from the stall torque at rest to none at
+  the no-load speed, and the motor's back EMF is that damping (the data sheet gives no gear
+  backlash: none is modelled).
   The link geometry is drawn as cylinders (URDF has no capsules); collision: the feet (spheres)
   and the body (the box) only.
 -->
@@ -56,7 +58,7 @@
     <origin xyz="0.064861 0.051889 0" rpy="0 0 0.6747407981625037"/>
     <axis xyz="0 0 1"/>
     <limit lower="-1.0471975511965976" upper="1.0471975511965976" effort="1.5" velocity="6.18"/>
-    <dynamics damping="0.6"/>
+    <dynamics damping="0.242718"/>
   </joint>
   <link name="leg1_coxa_link">
     <visual>
@@ -76,7 +78,7 @@
     <origin xyz="0.015 0 0" rpy="0 0 0"/>
     <axis xyz="0 1 0"/>
     <limit lower="-1.3962634015954636" upper="1.3962634015954636" effort="1.5" velocity="6.18"/>
-    <dynamics damping="0.6"/>
+    <dynamics damping="0.242718"/>
   </joint>
   <link name="leg1_femur_link">
     <visual>
@@ -96,7 +98,7 @@
     <origin xyz="0.045 0 0" rpy="0 0 0"/>
     <axis xyz="0 1 0"/>
     <limit lower="0.0" upper="2.792526803190927" effort="1.5" velocity="6.18"/>
-    <dynamics damping="0.6"/>
+    <dynamics damping="0.242718"/>
   </joint>
   <link name="leg1_tibia_link">
     <visual>
@@ -137,7 +139,7 @@
     <origin xyz="0.064861 -0.051889 0" rpy="0 0 -0.6747407981625037"/>
     <axis xyz="0 0 1"/>
     <limit lower="-1.0471975511965976" upper="1.0471975511965976" effort="1.5" velocity="6.18"/>
-    <dynamics damping="0.6"/>
+    <dynamics damping="0.242718"/>
   </joint>
   <link name="leg2_coxa_link">
     <visual>
@@ -157,7 +159,7 @@
     <origin xyz="0.015 0 0" rpy="0 0 0"/>
     <axis xyz="0 1 0"/>
     <limit lower="-1.3962634015954636" upper="1.3962634015954636" effort="1.5" velocity="6.18"/>
-    <dynamics damping="0.6"/>
+    <dynamics damping="0.242718"/>
   </joint>
   <link name="leg2_femur_link">
     <visual>
@@ -177,7 +179,7 @@
     <origin xyz="0.045 0 0" rpy="0 0 0"/>
     <axis xyz="0 1 0"/>
     <limit lower="0.0" upper="2.792526803190927" effort="1.5" velocity="6.18"/>
-    <dynamics damping="0.6"/>
+    <dynamics damping="0.242718"/>
   </joint>
   <link name="leg2_tibia_link">
     <visual>
@@ -218,7 +220,7 @@
     <origin xyz="0.000000 0.035000 0" rpy="0 0 1.5707963267948966"/>
     <axis xyz="0 0 1"/>
     <limit lower="-1.0471975511965976" upper="1.0471975511965976" effort="1.5" velocity="6.18"/>
-    <dynamics damping="0.6"/>
+    <dynamics damping="0.242718"/>
   </joint>
   <link name="leg3_coxa_link">
     <visual>
@@ -238,7 +240,7 @@
     <origin xyz="0.015 0 0" rpy="0 0 0"/>
     <axis xyz="0 1 0"/>
     <limit lower="-1.3962634015954636" upper="1.3962634015954636" effort="1.5" velocity="6.18"/>
-    <dynamics damping="0.6"/>
+    <dynamics damping="0.242718"/>
   </joint>
   <link name="leg3_femur_link">
     <visual>
@@ -258,7 +260,7 @@
     <origin xyz="0.045 0 0" rpy="0 0 0"/>
     <axis xyz="0 1 0"/>
     <limit lower="0.0" upper="2.792526803190927" effort="1.5" velocity="6.18"/>
-    <dynamics damping="0.6"/>
+    <dynamics damping="0.242718"/>
   </joint>
   <link name="leg3_tibia_link">
     <visual>
@@ -299,7 +301,7 @@
     <origin xyz="0.000000 -0.035000 0" rpy="0 0 -1.5707963267948966"/>
     <axis xyz="0 0 1"/>
     <limit lower="-1.0471975511965976" upper="1.0471975511965976" effort="1.5" velocity="6.18"/>
-    <dynamics damping="0.6"/>
+    <dynamics damping="0.242718"/>
   </joint>
   <link name="leg4_coxa_link">
     <visual>
@@ -319,7 +321,7 @@
     <origin xyz="0.015 0 0" rpy="0 0 0"/>
     <axis xyz="0 1 0"/>
     <limit lower="-1.3962634015954636" upper="1.3962634015954636" effort="1.5" velocity="6.18"/>
-    <dynamics damping="0.6"/>
+    <dynamics damping="0.242718"/>
   </joint>
   <link name="leg4_femur_link">
     <visual>
@@ -339,7 +341,7 @@
     <origin xyz="0.045 0 0" rpy="0 0 0"/>
     <axis xyz="0 1 0"/>
     <limit lower="0.0" upper="2.792526803190927" effort="1.5" velocity="6.18"/>
-    <dynamics damping="0.6"/>
+    <dynamics damping="0.242718"/>
   </joint>
   <link name="leg4_tibia_link">
     <visual>
@@ -380,7 +382,7 @@
     <origin xyz="-0.064861 0.051889 0" rpy="0 0 2.4668518554272896"/>
     <axis xyz="0 0 1"/>
     <limit lower="-1.0471975511965976" upper="1.0471975511965976" effort="1.5" velocity="6.18"/>
-    <dynamics damping="0.6"/>
+    <dynamics damping="0.242718"/>
   </joint>
   <link name="leg5_coxa_link">
     <visual>
@@ -400,7 +402,7 @@
     <origin xyz="0.015 0 0" rpy="0 0 0"/>
     <axis xyz="0 1 0"/>
     <limit lower="-1.3962634015954636" upper="1.3962634015954636" effort="1.5" velocity="6.18"/>
-    <dynamics damping="0.6"/>
+    <dynamics damping="0.242718"/>
   </joint>
   <link name="leg5_femur_link">
     <visual>
@@ -420,7 +422,7 @@
     <origin xyz="0.045 0 0" rpy="0 0 0"/>
     <axis xyz="0 1 0"/>
     <limit lower="0.0" upper="2.792526803190927" effort="1.5" velocity="6.18"/>
-    <dynamics damping="0.6"/>
+    <dynamics damping="0.242718"/>
   </joint>
   <link name="leg5_tibia_link">
     <visual>
@@ -461,7 +463,7 @@
     <origin xyz="-0.064861 -0.051889 0" rpy="0 0 -2.4668518554272896"/>
     <axis xyz="0 0 1"/>
     <limit lower="-1.0471975511965976" upper="1.0471975511965976" effort="1.5" velocity="6.18"/>
-    <dynamics damping="0.6"/>
+    <dynamics damping="0.242718"/>
   </joint>
   <link name="leg6_coxa_link">
     <visual>
@@ -481,7 +483,7 @@
     <origin xyz="0.015 0 0" rpy="0 0 0"/>
     <axis xyz="0 1 0"/>
     <limit lower="-1.3962634015954636" upper="1.3962634015954636" effort="1.5" velocity="6.18"/>
-    <dynamics damping="0.6"/>
+    <dynamics damping="0.242718"/>
   </joint>
   <link name="leg6_femur_link">
     <visual>
@@ -501,7 +503,7 @@
     <origin xyz="0.045 0 0" rpy="0 0 0"/>
     <axis xyz="0 1 0"/>
     <limit lower="0.0" upper="2.792526803190927" effort="1.5" velocity="6.18"/>
-    <dynamics damping="0.6"/>
+    <dynamics damping="0.242718"/>
   </joint>
   <link name="leg6_tibia_link">
     <visual>
