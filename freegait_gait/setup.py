@@ -28,7 +28,6 @@ setup(
             "status = freegait_gait.start:status",
             "record = freegait_gait.start:record",
             "bag_summary = freegait_gait.record:summary_main",
-            "graph_bench = freegait_gait.start:graph_bench",
         ],
     },
 )

@@ -38,16 +38,16 @@ trap - EXIT
 echo "== 2. basic, ccn and the tripod on the paper's scenarios (out/compare.md)"
 # docs/strategies.md's table adds the lookahead (full state, not reactive) to the same command:
 # at about 200 slices a slice it would be most of this job's time.
-"$ws/run" freegait_learner compare_gaits --per-seed --strategies basic ccn tripod \
+"$ws/run" freegait_lab compare_gaits --per-seed --strategies basic ccn tripod \
   | tee "$out/compare.md"
 
 echo "== 3. step sequence diagram from the posture of Fig. 2, hand-coded and learned"
-"$ws/run" freegait_learner step_diagram --strategies basic ccn learned --out "$out/step_diagram.png"
+"$ws/run" freegait_lab step_diagram --strategies basic ccn learned --out "$out/step_diagram.png"
 
 echo "== 4. Fig. 1: learning online from scratch, 20000 slices (out/learning_curve.png)"
 # the learner's defaults, its best documented switches (docs/learner.md): n-step targets at
 # gamma 0.9, consolidating at 5000, greedy among the actions the rules support
-"$ws/run" freegait_learner learning_curve --slices 20000 --window 2000 --agents partial_rules \
+"$ws/run" freegait_lab learning_curve --slices 20000 --window 2000 --agents partial_rules \
   --lookahead-slices 300 --out "$out/learning_curve.png" --save-rules "$out/rules.json" \
   | tee "$out/learning.md"
 
@@ -71,7 +71,7 @@ kill -TERM "$graph"
 wait "$graph"
 trap - EXIT
 "$ws/run" freegait_gait bag_summary "$out/bag"
-"$ws/run" freegait_learner bag_plot "$out/bag" --out "$out/bag.png"
+"$ws/run" freegait_lab bag_plot "$out/bag" --out "$out/bag.png"
 
 echo "== 6. the hexapod on the MuJoCo body, drawn from its poses (out/body.png, out/body.gif)"
-"$ws/run" freegait_learner body_picture --out "$out/body.png" --gif "$out/body.gif"
+"$ws/run" freegait_lab body_picture --out "$out/body.png" --gif "$out/body.gif"

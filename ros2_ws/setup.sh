@@ -70,7 +70,7 @@ source "$ws/env.sh"
 # tf2_msgs is not published on PyPI; a system ROS 2 has it. Our vendored copy (only TFMessage,
 # identical definition, so identical on the wire) is built only where it is missing.
 paths=("$top"/freegait_msgs "$top"/freegait_sim "$top"/freegait_gait "$top"/freegait_learner
-  "$top"/freegait_driver)
+  "$top"/freegait_driver "$top"/freegait_lab)
 if ! python -c "import tf2_msgs.msg" 2>/dev/null || [ -d "$ws/install/tf2_msgs" ]; then
   paths+=("$ws/vendor/tf2_msgs")
 fi

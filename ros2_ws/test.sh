@@ -17,4 +17,5 @@ ruff check .
 ruff format --check .
 # lark (used by rosidl's parser) imports deprecated sre_* modules: not ours to fix.
 python -m pytest -q -p no:cacheprovider -W "ignore::DeprecationWarning:lark.utils" \
-  freegait_sim/test freegait_gait/test freegait_learner/test freegait_driver/test tests "$@"
+  freegait_sim/test freegait_gait/test freegait_learner/test freegait_driver/test \
+  freegait_lab/test tests "$@"

@@ -11,6 +11,10 @@ import pytest
 TOP = Path(__file__).resolve().parent.parent
 PAGES = [TOP / "README.md", *sorted((TOP / "docs").glob("*.md"))]
 LINK = re.compile(r"!?\[[^\]]*\]\(([^)\s]+)\)")
+RUN = re.compile(r"(?:ros2_ws/run|\"\$ws/run\"|ros2 run)\s+`?(\w+)\s+(\w+)")
+"""A command line ``ros2_ws/run <package> <tool>`` (``ros2 run``, main.sh's ``"$ws/run"``),
+wrapped or not."""
+COMMANDS = [*PAGES, TOP / "ros2_ws" / "main.sh"]
 
 
 def anchors(page: Path) -> set[str]:
@@ -44,6 +48,41 @@ def test_a_broken_link_is_found(tmp_path):
     assert links(page) == ["missing.md", "#title", "#none"]
     assert not (tmp_path / "missing.md").exists()
     assert "title" in anchors(page) and "none" not in anchors(page)
+
+
+def runs(path: Path) -> set[tuple[str, str]]:
+    return set(RUN.findall(path.read_text()))
+
+
+def installed(package: str, tool: str) -> bool:
+    """Whether colcon installed ``tool`` as one of ``package``'s executables (what ``ros2 run``
+    and ``ros2_ws/run`` run)."""
+    from ament_index_python.packages import PackageNotFoundError, get_package_prefix
+
+    try:
+        prefix = Path(get_package_prefix(package))
+    except PackageNotFoundError:
+        return False
+    return (prefix / "lib" / package / tool).is_file()
+
+
+@pytest.mark.parametrize("path", COMMANDS, ids=lambda p: p.relative_to(TOP).as_posix())
+def test_every_documented_run_names_an_installed_executable(path):
+    ours = {(p, t) for p, t in runs(path) if p.startswith("freegait")}  # not rviz2's and such
+    missing = sorted(f"{p} {t}" for p, t in ours if not installed(p, t))
+    assert not missing, f"{path.name}: ros2_ws/run {missing}"
+
+
+def test_a_run_of_a_tool_that_moved_is_found(tmp_path):
+    page = tmp_path / "page.md"
+    page.write_text(
+        "`ros2_ws/run freegait_learner\nphysics --seeds 3` and `ros2_ws/run freegait_lab physics`;"
+        ' in a script, "$ws/run" freegait_sim sim_node; ros2 run freegait_gait heading\n'
+    )
+    assert runs(page) == {("freegait_learner", "physics"), ("freegait_lab", "physics"),
+                          ("freegait_sim", "sim_node"), ("freegait_gait", "heading")}  # fmt: skip
+    assert not installed("freegait_learner", "physics") and installed("freegait_lab", "physics")
+    assert not installed("no_such_package", "physics")
 
 
 def generator():

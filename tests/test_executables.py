@@ -18,7 +18,7 @@ from conftest import CONFIG, TOP, Driver, processes_with, start, start_graph
 from rclpy.parameter import Parameter
 
 from freegait_gait.record import summarize
-from freegait_learner.experiment import SCENARIOS, run
+from freegait_lab.experiment import SCENARIOS, run
 from freegait_msgs.contract import RULES, RULES_QOS
 from freegait_msgs.msg import RuleSet as RuleSetMsg
 from freegait_sim.probe import TripodProbe
@@ -241,27 +241,33 @@ def test_learning_graph_as_processes_walks_in_realtime(graph, tmp_path):
 
 def test_graph_bench_measures_the_round_trip_and_the_graphs_against_it(tmp_path, domain_id):
     out = tmp_path / "bench.json"
-    bench = start("freegait_gait", "graph_bench", "--seconds", "1", "--warmup", "0.5",
+    bench = start("freegait_lab", "graph_bench", "--seconds", "1", "--warmup", "0.5",
                   "--domain", str(domain_id), "--out", str(out), domain=domain_id)  # fmt: skip
     text, _ = bench.communicate(timeout=240)
     assert bench.returncode == 0, text
-    results = json.loads(out.read_text())
+    (results,) = json.loads(out.read_text())  # one run
     pingpong = results["ping-pong"]["per_s"]
     # every rate measured, each graph's as a ratio to the ping-pong of the same run (which is
     # the faster depends on the machine's load while each one ran: no test assumes a speed)
     for name, r in results.items():
         assert r["per_s"] > 0, results
-        assert f"| {name} | {r['per_s']:.0f} | {r['per_s'] / pingpong:.3f} |" in text, text
+        ratio = f"{r['per_s'] / pingpong:.3f}"
+        assert f"| {name} | {r['per_s']:.0f} | {ratio} ({ratio}) |" in text, text
     # each process's CPU per slice, by process: the two sides of the trip, each node of a graph
     cpu = [sorted(r["cpu_us_per_slice"]) for r in results.values()]
-    assert cpu == [["ping (graph_bench)", "pong"], ["gait_node", "sim_node"],
-                   ["gait_node", "learner_node", "sim_node"]], cpu  # fmt: skip
+    learning = ["gait_node", "learner_node", "sim_node"]
+    assert cpu == [["ping (graph_bench)", "pong"], ["gait_node", "sim_node"], learning,
+                   learning], cpu  # fmt: skip
     assert all(us > 0 for r in results.values() for us in r["cpu_us_per_slice"].values())
+    # the rules' bytes on DDS: none without a learner, an increment at least every slice with one
+    # (its header alone is tens of bytes)
+    traffic = [r.get("rule_bytes_per_slice") for r in results.values()]
+    assert traffic[1] == 0 and traffic[2] > 20 and traffic[3] > 20, traffic
 
 
 def test_graph_bench_fleet_counts_each_robots_slices(tmp_path, domain_id):
     out = tmp_path / "bench.json"
-    bench = start("freegait_gait", "graph_bench", "--fleet", "2", "--learned", "1500", "--window",
+    bench = start("freegait_lab", "graph_bench", "--fleet", "2", "--learned", "1500", "--window",
                   "100", "--level", "0", "--period", "0.01", "--domain", str(domain_id),
                   "--out", str(out), domain=domain_id)  # fmt: skip
     text, _ = bench.communicate(timeout=240)

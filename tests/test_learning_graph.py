@@ -16,9 +16,9 @@ from std_srvs.srv import Trigger
 
 from freegait_gait.node import DIAGNOSTIC_NAME as GAIT_DIAGNOSTICS
 from freegait_gait.node import WAIT_WARNING, GaitNode
+from freegait_lab.experiment import SCENARIOS, learn, run
 from freegait_learner import rulefile
 from freegait_learner.conversions import RuleMirror
-from freegait_learner.experiment import SCENARIOS, learn, run
 from freegait_learner.learned import Learned
 from freegait_learner.node import DIAGNOSTIC_NAME as LEARNER_DIAGNOSTICS
 from freegait_learner.node import LearnerNode

@@ -11,7 +11,7 @@ from rosbags.rosbag2 import Reader, StoragePlugin, Writer
 
 from freegait_gait.node import GaitNode
 from freegait_gait.record import TOPICS, Recorder, summarize
-from freegait_learner import bag_plot
+from freegait_lab import bag_plot
 from freegait_sim.node import SimNode
 
 

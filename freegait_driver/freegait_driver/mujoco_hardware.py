@@ -198,7 +198,7 @@ class MujocoHardware(JointHardware):
 
 class MujocoRobot:
     """The driver's robot on the MuJoCo body, with the kinematic ``Hexapod``'s ``reset``, for the
-    in-process harness (``freegait_learner.experiment``: ``--robot mujoco``): each ``reset``
+    in-process harness (``freegait_lab.experiment``: ``--robot mujoco``): each ``reset``
     builds the body anew, planned from the seed's posture and scenario."""
 
     def __init__(self, params: MujocoHardwareParams) -> None:

@@ -21,7 +21,7 @@ from freegait_sim.hexapod import Hexapod, HexapodParams
 
 PKG = Path(__file__).resolve().parent.parent
 HEADINGS = {"initial_posture": "random", "heading_mean_slices": 20.0}
-"""The paper's random-heading scenario (freegait_learner.experiment.SCENARIOS["headings"])."""
+"""The paper's random-heading scenario (freegait_lab.experiment.SCENARIOS["headings"])."""
 
 
 def tripod_walk(robot: DriverRobot, slices: int) -> tuple[list[float], list[float]]:

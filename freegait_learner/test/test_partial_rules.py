@@ -5,7 +5,6 @@ import numpy as np
 import pytest
 
 from freegait_learner import rulefile
-from freegait_learner.experiment import SCENARIOS
 from freegait_learner.partial_rules import (
     ACTIONS,
     FEATURES,
@@ -27,7 +26,7 @@ from freegait_learner.partial_rules import (
 )
 from freegait_learner.qlearning import QLearner, QLearningParams
 from freegait_msgs.checks import FEATURE_BITS
-from freegait_sim.hexapod import Hexapod
+from freegait_sim.hexapod import Hexapod, HexapodParams
 
 
 def three_rules() -> RuleSet:
@@ -44,6 +43,8 @@ def three_rules() -> RuleSet:
 PAPER = PRESETS["paper"]
 """The paper's one-step target (gamma 0.5, sums), learning throughout: what the tests worked out
 by hand on it take."""
+HEADINGS = HexapodParams(initial_posture="random", heading_mean_slices=20.0)
+"""The paper's scenario (the lab's ``SCENARIOS["headings"]``): random headings, flat ground."""
 
 
 def test_statistics_update_by_hand():
@@ -125,7 +126,7 @@ def test_target_inside_the_interval_raises_the_confidence_index():
 
 
 def walk(learner, slices, seed=0, mu=None):
-    hexapod = Hexapod(SCENARIOS["headings"])
+    hexapod = Hexapod(HEADINGS)
     state, _ = hexapod.reset(seed=seed)
     act_rng, learn_rng = np.random.default_rng([seed, 1]), np.random.default_rng([seed, 2])
     s = situation(learner.params.features, state.lifted, state.rear_margin)
@@ -621,7 +622,7 @@ def test_the_learned_strategy_acts_on_the_features_the_rules_were_learned_on():
     strategy = Learned(seed=3)
     assert strategy.on_rules(rule_set_msg(learner.rules, learner.params, 7, at(1)))
     assert strategy.mirror.params.features == "margins"
-    hexapod = Hexapod(SCENARIOS["headings"])
+    hexapod = Hexapod(HEADINGS)
     state, _ = hexapod.reset(seed=4)
     rng = np.random.default_rng([3, 1])
     for k in range(50):

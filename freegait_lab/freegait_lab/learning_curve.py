@@ -21,9 +21,8 @@ from itertools import product
 
 import numpy as np
 
-from freegait_learner import rulefile
-from freegait_learner.compare import measure
-from freegait_learner.experiment import (
+from freegait_lab.compare import measure
+from freegait_lab.experiment import (
     LEARNERS,
     ROBOTS,
     add_agent_arguments,
@@ -34,6 +33,7 @@ from freegait_learner.experiment import (
     run,
     scenario_params,
 )
+from freegait_learner import rulefile
 from freegait_learner.learned import Greedy
 
 HAND_CODED = ("basic", "ccn", "tripod")

@@ -25,7 +25,7 @@ from itertools import product
 import gymnasium as gym
 import numpy as np
 
-from freegait_learner.experiment import SCENARIOS, run
+from freegait_lab.experiment import SCENARIOS, run
 from freegait_learner.partial_rules import ACTIONS, situation, up_list
 from freegait_msgs.checks import FEATURE_BITS
 from freegait_msgs.robot import STABLE_UP_MASKS

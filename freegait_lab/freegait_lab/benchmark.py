@@ -20,7 +20,7 @@ import sys
 import time
 from collections.abc import Callable
 
-from freegait_learner.experiment import (
+from freegait_lab.experiment import (
     LEARNERS,
     SCENARIOS,
     add_agent_arguments,

@@ -13,7 +13,7 @@ import sys
 
 import numpy as np
 
-from freegait_learner.experiment import (
+from freegait_lab.experiment import (
     SCENARIOS,
     Trace,
     add_agent_arguments,

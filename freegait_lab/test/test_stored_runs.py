@@ -12,7 +12,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from freegait_learner.experiment import SCENARIOS, learn
+from freegait_lab.experiment import SCENARIOS, learn
 from freegait_learner.partial_rules import PRESETS, RuleSet
 
 STORED = json.loads((Path(__file__).parent / "data" / "stored_runs.json").read_text())

@@ -10,11 +10,15 @@ measured in the same run (issue: the lockstep graph should run near the DDS limi
 A lockstep slice is one round trip: the robot publishes its leg states, the gait answers with a
 step command. The baseline is exactly that round trip between two bare rclpy processes, with the
 contract's message types and QoS (``--pong`` is its second process). Then the hand-coded graph
-(sim + gait) and the learning graph (sim + gait acting with the learned rules + learner) run as
-processes, started by launch_graph as users start them, and their slices are counted by the
-robot's own count on ``diagnostics`` (1 Hz), so that the count costs nothing per slice. Each
-figure is slices (or round trips) per second over ``--seconds`` after a warm-up, with each
-process's CPU time per slice over the same window: where a slice's time goes.
+(sim + gait) and the learning graph (sim + gait acting with the learned rules + learner), in
+lockstep and free-running (graph_fleet.yaml with one robot: the robot does not wait for the
+learner), run as processes, started by launch_graph as users start them, and their slices are
+counted by the robot's own count on ``diagnostics`` (1 Hz), so that the count costs nothing per
+slice. Each figure is slices (or round trips) per second over ``--seconds`` after a warm-up, with
+each process's CPU time per slice and the learner's rule traffic (the serialized bytes of its
+increments and snapshots on DDS) per slice over the same window: where a slice's time goes.
+``--runs`` repeats the whole set; the table gives each graph's median rate and the median of its
+ratios to the ping-pong of the same run (a machine that slows between runs moves both).
 
 ``--fleet`` starts graph_fleet.yaml with each robot count in turn (robot i on seed i, the paper's
 scenario) and records every robot's rewards until the robots together have executed
@@ -60,6 +64,7 @@ from freegait_msgs.contract import (
     ROBOT_STATUS,
     RULES,
     RULES_QOS,
+    RULES_SNAPSHOT,
     STEP_COMMAND,
     STREAM_QOS,
     TAKE_ALL_QOS,
@@ -111,10 +116,11 @@ class RobotClock(Node):
     would be one more process taking every slice, competing with the graph for the CPU (the
     ping-pong has no such third process)."""
 
-    def __init__(self, **kwargs) -> None:
+    def __init__(self, namespace: str = "", **kwargs) -> None:
         super().__init__("bench_clock", **kwargs)
         self.ticks: list[tuple[float, int]] = []
-        self.create_subscription(DiagnosticArray, DIAGNOSTICS, self.on_diagnostics, STREAM_QOS)
+        topic = f"/{namespace}/{DIAGNOSTICS}" if namespace else DIAGNOSTICS  # a fleet's robot
+        self.create_subscription(DiagnosticArray, topic, self.on_diagnostics, STREAM_QOS)
 
     def on_diagnostics(self, msg: DiagnosticArray) -> None:
         for status in msg.status:
@@ -122,6 +128,20 @@ class RobotClock(Node):
                 stamp = _seconds(msg.header.stamp)
                 slice_ = next(int(kv.value) for kv in status.values if kv.key == "slice")
                 self.ticks.append((stamp, slice_))
+
+
+class RuleTraffic(Node):
+    """The learner's rule traffic as it goes over DDS: the serialized bytes of every increment
+    and snapshot (rclpy's raw subscriptions: the bytes, not deserialized)."""
+
+    def __init__(self, **kwargs) -> None:
+        super().__init__("bench_rules", **kwargs)
+        self.bytes = 0
+        for topic, qos in ((RULES, RULES_QOS), (RULES_SNAPSHOT, LATCHED_QOS)):
+            self.create_subscription(RuleSet, f"/{topic}", self.on_rules, qos, raw=True)
+
+    def on_rules(self, data: bytes) -> None:
+        self.bytes += len(data)
 
 
 class FleetRewards(Node):
@@ -211,16 +231,25 @@ def _cpu_s(pid: int) -> float:
     return (int(fields[11]) + int(fields[12])) / os.sysconf("SC_CLK_TCK")
 
 
-def measure(session: Session, progress, pids: dict[str, int], seconds: float, warmup: float):
+def measure(
+    session: Session,
+    progress,
+    pids: dict[str, int],
+    seconds: float,
+    warmup: float,
+    traffic: RuleTraffic | None = None,
+) -> dict:
     """Slices (or round trips) per second and each process's CPU time per slice [us], over
-    ``seconds`` after ``warmup`` seconds. ``progress()`` is (time [s], count) of the newest count;
-    the window starts and ends when it moves, and the CPU is read there."""
+    ``seconds`` after ``warmup`` seconds, and with ``traffic`` the rules' bytes per slice.
+    ``progress()`` is (time [s], count) of the newest count; the window starts and ends when it
+    moves, and the CPU and the bytes are read there."""
     session.spin_for(warmup)
     before = progress()[1]
     # the window opens when the count moves (a graph still starting on a loaded machine counts
     # nothing yet) and closes at its first move ``seconds`` later; each wait has a deadline
     session.spin_for(SLICE_DEADLINE, until=lambda: progress()[1] != before)
     (t0, n0), cpu0 = progress(), {name: _cpu_s(pid) for name, pid in pids.items()}
+    bytes0 = traffic.bytes if traffic else 0
     session.spin_for(
         seconds + SLICE_DEADLINE,
         until=lambda: progress()[0] - t0 >= seconds and progress()[1] != n0,
@@ -229,12 +258,15 @@ def measure(session: Session, progress, pids: dict[str, int], seconds: float, wa
     if n1 <= n0:
         raise RuntimeError(f"no slice in {t1 - t0:.1f} s")
     cpu = {name: round((cpu1[name] - cpu0[name]) / (n1 - n0) * 1e6) for name in pids}
-    return {"per_s": (n1 - n0) / (t1 - t0), "cpu_us_per_slice": cpu}
+    out = {"per_s": (n1 - n0) / (t1 - t0), "cpu_us_per_slice": cpu}
+    if traffic:
+        out["rule_bytes_per_slice"] = round((traffic.bytes - bytes0) / (n1 - n0))
+    return out
 
 
 def pingpong(domain: int, seconds: float, warmup: float) -> dict:
     """Round trips per second of the bare two-process ping-pong, and each side's CPU."""
-    pong = _run([sys.executable, "-m", "freegait_gait.graph_bench", "--pong"], domain)
+    pong = _run([sys.executable, "-m", "freegait_lab.graph_bench", "--pong"], domain)
     session = Session(domain)
     try:
         ping = session.add(Ping)
@@ -255,18 +287,28 @@ def launch(graph: str, params: list[Path], domain: int, extra: tuple[str, ...] =
     return _run(cmd, domain)
 
 
-def graph_rate(graph: str, domain: int, seconds: float, warmup: float, params: list[Path]) -> dict:
-    """Slices per second of a graph in lockstep on the paper's scenario (``params`` layered on
-    top), by the robot's own count, and each node's CPU."""
-    launcher = launch(graph, [CONFIG / "experiment.yaml", *params], domain)
+def graph_rate(
+    graph: str,
+    domain: int,
+    seconds: float,
+    warmup: float,
+    params: list[Path],
+    extra: tuple[str, ...] = (),
+    namespace: str = "",
+) -> dict:
+    """Slices per second of a graph (launch_graph's ``extra`` arguments) on the paper's
+    scenario (``params`` layered on top), by the count of the robot in ``namespace``, each
+    node's CPU, and the rules' bytes per slice where a learner publishes them."""
+    launcher = launch(graph, [CONFIG / "experiment.yaml", *params], domain, extra)
     session = Session(domain)
     try:
-        clock = session.add(RobotClock)
+        clock = session.add(lambda **kw: RobotClock(namespace, **kw))
+        traffic = session.add(RuleTraffic)
         session.spin_for(60.0, until=lambda: clock.ticks)
         if not clock.ticks:
             raise RuntimeError(f"{graph}: no slice count within 60 s")
         pids = _node_pids(launcher)
-        return measure(session, lambda: clock.ticks[-1], pids, seconds, warmup)
+        return measure(session, lambda: clock.ticks[-1], pids, seconds, warmup, traffic)
     finally:
         session.close()
         _stop(launcher)
@@ -375,13 +417,24 @@ def fleet_table(summaries: dict[int, list[dict]], level: float) -> list[str]:
     return lines
 
 
-def table(results: dict[str, dict]) -> list[str]:
-    base = results["ping-pong"]["per_s"]
-    lines = ["| run | slices (round trips) per second | x ping-pong | CPU per slice [us] |",
-             "| --- | --- | --- | --- |"]  # fmt: skip
-    for name, r in results.items():
-        cpu = ", ".join(f"{process} {us}" for process, us in r["cpu_us_per_slice"].items())
-        lines.append(f"| {name} | {r['per_s']:.0f} | {r['per_s'] / base:.3f} | {cpu} |")
+def table(runs: list[dict[str, dict]]) -> list[str]:
+    """One row per graph: the medians over the runs of its rate, of its ratio to the same run's
+    ping-pong (and each run's), of each process's CPU per slice and of the rules' bytes."""
+    lines = [
+        "| graph | slices (round trips) per second | x ping-pong (each run) | CPU per slice [us] "
+        "| rule traffic [bytes/slice] |",
+        "| --- | --- | --- | --- | --- |",
+    ]
+    for name in runs[0]:
+        rs = [run[name] for run in runs]
+        ratios = [r["per_s"] / run["ping-pong"]["per_s"] for r, run in zip(rs, runs, strict=True)]
+        each = ", ".join(f"{x:.3f}" for x in ratios)
+        cpu = ", ".join(f"{process} {np.median([r['cpu_us_per_slice'][process] for r in rs]):.0f}"
+                        for process in rs[0]["cpu_us_per_slice"])  # fmt: skip
+        traffic = [r["rule_bytes_per_slice"] for r in rs if "rule_bytes_per_slice" in r]
+        lines.append(f"| {name} | {np.median([r['per_s'] for r in rs]):.0f} | "
+                     f"{np.median(ratios):.3f} ({each}) | {cpu} | "
+                     f"{f'{np.median(traffic):.0f}' if traffic else ''} |")  # fmt: skip
     return lines
 
 
@@ -460,7 +513,8 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--learned", type=int, default=20000, help="fleet: slices in all")
     parser.add_argument("--window", type=int, default=2000, help="fleet: moving-mean slices")
     parser.add_argument("--level", type=float, default=30.0, help="fleet: level [mm/slice]")
-    parser.add_argument("--runs", type=int, default=1, help="fleet: runs of each robot count")
+    parser.add_argument("--runs", type=int, default=1,
+                        help="runs of each graph (each robot count): medians")  # fmt: skip
     parser.add_argument("--period", type=float, metavar="SECONDS",
                         help="fleet: robots in realtime mode, a slice every SECONDS")  # fmt: skip
     parser.add_argument("--params", type=Path, action="append", default=[], metavar="FILE",
@@ -516,17 +570,27 @@ def main(argv: list[str] | None = None) -> int:
         print(f"longest time with no new slice: {report['longest_still_s']:.0f} s (1 s resolution)")
         args.out.with_name("soak.json").write_text(json.dumps(report, indent=2))
         return 0
-    results = {
-        "ping-pong": pingpong(args.domain, args.seconds, args.warmup),
-        "hand-coded graph (sim + gait)": graph_rate(
-            "graph.yaml", args.domain, args.seconds, args.warmup, args.params
-        ),
-        "learning graph (sim + gait + learner)": graph_rate(
-            "graph_learning.yaml", args.domain, args.seconds, args.warmup, args.params
+    graphs = {
+        "hand-coded graph (sim + gait)": ("graph.yaml", (), ""),
+        "learning graph, lockstep (sim + gait + learner)": ("graph_learning.yaml", (), ""),
+        # the gait acting on the newest rules it has, as in the fleet (graph_fleet.yaml)
+        "learning graph, free-running (graph_fleet.yaml, one robot)": (
+            "graph_fleet.yaml",
+            ("--robots", "1"),
+            robot_names(1)[0],
         ),
     }
-    print("\n".join(table(results)))
-    args.out.write_text(json.dumps(results, indent=2))
+    runs = []
+    for _ in range(args.runs):
+        run = {"ping-pong": pingpong(args.domain, args.seconds, args.warmup)}
+        for name, (graph, extra, namespace) in graphs.items():
+            run[name] = graph_rate(
+                graph, args.domain, args.seconds, args.warmup, args.params, extra, namespace
+            )
+        runs.append(run)
+    print(f"{args.runs} runs of {args.seconds:g} s each, medians\n")
+    print("\n".join(table(runs)))
+    args.out.write_text(json.dumps(runs, indent=2))
     print(f"\ngraph_bench: wrote {args.out}")
     return 0
 

@@ -43,7 +43,7 @@ from freegait_driver.mujoco_hardware import MujocoHardwareParams
 from freegait_driver.ros2_control_body import DIAGNOSTIC_NAME as BODY
 from freegait_driver.ros2_control_body import GROUND_TRUTH
 from freegait_gait.launcher import child_setup
-from freegait_learner.physics import strategy_of, walk
+from freegait_lab.physics import strategy_of, walk
 from freegait_msgs import contract
 from freegait_msgs.msg import LegStates, Reward, StepCommand
 

@@ -31,8 +31,8 @@ from freegait_driver.mujoco_hardware import MujocoHardwareParams
 from freegait_driver.robot import UnstableReadingError
 from freegait_gait.rules import relations
 from freegait_gait.strategies import STRATEGIES, Decision
+from freegait_lab.experiment import SCENARIOS, make_robot, run
 from freegait_learner import rulefile
-from freegait_learner.experiment import SCENARIOS, make_robot, run
 from freegait_learner.learned import Greedy
 from freegait_learner.partial_rules import ACTIONS, PartialRuleLearner, up_list
 

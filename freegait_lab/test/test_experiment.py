@@ -6,11 +6,11 @@ import re
 import numpy as np
 import pytest
 
+from freegait_lab.compare import marginal_after_changes, paired, table
+from freegait_lab.diagram import fig2_offsets
+from freegait_lab.diagram import main as diagram_main
+from freegait_lab.experiment import SCENARIOS, Trace, learn, run
 from freegait_learner import rulefile
-from freegait_learner.compare import marginal_after_changes, paired, table
-from freegait_learner.diagram import fig2_offsets
-from freegait_learner.diagram import main as diagram_main
-from freegait_learner.experiment import SCENARIOS, Trace, learn, run
 from freegait_learner.learned import Greedy
 from freegait_learner.partial_rules import ACTIONS, PRESETS, PartialRuleLearner, PartialRuleParams
 from freegait_msgs.robot import is_stable
@@ -133,7 +133,7 @@ def test_step_diagram_writes_a_png(tmp_path):
 
 
 def test_learning_curve_table_comes_from_the_runs(tmp_path, capsys):
-    from freegait_learner.learning_curve import main as curve_main
+    from freegait_lab.learning_curve import main as curve_main
 
     args = ["--agents", "partial_rules", "--seeds", "2", "--slices", "400", "--window", "100"]
     args += ["--lookahead-slices", "0"]
@@ -177,7 +177,7 @@ def test_learning_curve_table_comes_from_the_runs(tmp_path, capsys):
 
 
 def test_a_preset_is_the_partial_rules_and_the_sets_go_on_top_for_every_agent_that_has_them():
-    from freegait_learner.experiment import agent_params
+    from freegait_lab.experiment import agent_params
 
     sets = {"gamma": 0.8, "mu": 100}
     assert agent_params("partial_rules", sets, "paper") == PRESETS["paper"] | sets
@@ -186,7 +186,7 @@ def test_a_preset_is_the_partial_rules_and_the_sets_go_on_top_for_every_agent_th
 
 
 def test_the_time_per_slice_is_the_best_long_run_minus_the_best_short_one(monkeypatch):
-    from freegait_learner import benchmark
+    from freegait_lab import benchmark
 
     # A clock the walks advance: 2 ms a slice, and a disturbance of 0.5 s in the first warm-up.
     # The best difference of one repeat's runs would take that repeat: (2.0 - 0.7) / 900 slices.
@@ -202,7 +202,7 @@ def test_the_time_per_slice_is_the_best_long_run_minus_the_best_short_one(monkey
 
 
 def test_benchmark_rows_at_the_rule_cap():
-    from freegait_learner import benchmark
+    from freegait_lab import benchmark
 
     agents = {"partial_rules": {"mu": 400}}
     rows = benchmark.measure(
@@ -236,7 +236,7 @@ def test_benchmark_rows_at_the_rule_cap():
 
 
 def test_diagnosis_breaks_down_what_the_run_did():
-    from freegait_learner.diagnose import Watch, table
+    from freegait_lab.diagnose import Watch, table
 
     params, slices = SCENARIOS["headings"], 400
     watch = Watch(slices)
@@ -272,7 +272,7 @@ def test_diagnosis_breaks_down_what_the_run_did():
 
 
 def test_the_tripod_is_a_policy_of_the_12_features_and_departures_from_it_are_counted():
-    from freegait_learner.diagnose import AgainstTripod, FeatureTripod, feature_tripod
+    from freegait_lab.diagnose import AgainstTripod, TablePolicy, feature_tripod
 
     # legs 1 and 6 in the air (a step out of phase): lift 2, 3, 6, but 6 is up: it comes down
     lifted_1_and_6 = 1 << 0 | 1 << 10
@@ -281,7 +281,7 @@ def test_the_tripod_is_a_policy_of_the_12_features_and_departures_from_it_are_co
 
     params = SCENARIOS["headings"]
     for seed in (0, 1):  # on flat ground it is the slice-parity tripod, slice for slice
-        feature, parity = run(FeatureTripod(), params, seed, 300), run("tripod", params, seed, 300)
+        feature, parity = run(TablePolicy(), params, seed, 300), run("tripod", params, seed, 300)
         assert np.array_equal(feature.up, parity.up)
         assert np.array_equal(feature.advance, parity.advance)
 
@@ -308,7 +308,7 @@ def test_the_tripod_is_a_policy_of_the_12_features_and_departures_from_it_are_co
 
 
 def test_the_departures_most_common_situation_is_counted_in_the_learning_run():
-    from freegait_learner.diagnose import (
+    from freegait_lab.diagnose import (
         AgainstTripod,
         Watch,
         feature_tripod,
@@ -338,7 +338,7 @@ def test_the_departures_most_common_situation_is_counted_in_the_learning_run():
 def test_the_baselines_environment_is_the_sim_and_its_reward():
     from gymnasium.utils.env_checker import check_env
 
-    from freegait_learner.baselines import GaitEnv
+    from freegait_lab.baselines import GaitEnv
     from freegait_msgs.robot import STABLE_UP_MASKS
 
     for kind, masked in (("features", False), ("full", True)):
@@ -360,7 +360,7 @@ def test_the_baselines_environment_is_the_sim_and_its_reward():
 
 
 def test_a_teacher_acts_while_the_learner_learns_then_the_learner_acts_greedily():
-    from freegait_learner.diagnose import Acting
+    from freegait_lab.diagnose import Acting
 
     params, acting = SCENARIOS["headings"], Acting(greedy_from=200, tripod_until=200)
     taught = learn("partial_rules", params, 0, 300, behaviour=acting, mu=60)
@@ -372,8 +372,8 @@ def test_a_teacher_acts_while_the_learner_learns_then_the_learner_acts_greedily(
 
 
 def test_the_harness_walks_and_learns_on_the_mujoco_body(capsys):
-    from freegait_learner.experiment import make_robot
-    from freegait_learner.physics import main as physics_main
+    from freegait_lab.experiment import make_robot
+    from freegait_lab.physics import main as physics_main
 
     params = SCENARIOS["headings"]
     body = run("tripod", params, 2, 12, hexapod=make_robot("mujoco", params))
@@ -406,8 +406,8 @@ def test_the_harness_walks_and_learns_on_the_mujoco_body(capsys):
 def test_the_body_is_drawn_from_its_poses(tmp_path):
     from PIL import Image
 
-    from freegait_learner.body_picture import main as picture_main
-    from freegait_learner.body_picture import record
+    from freegait_lab.body_picture import main as picture_main
+    from freegait_lab.body_picture import record
 
     frames = record("tripod", "headings", 0, 1)
     # one frame per 10 ms control step of the slice: the landing (none) and the 1 s of motion
@@ -429,7 +429,7 @@ def test_the_body_is_drawn_from_its_poses(tmp_path):
 def test_a_fleet_takes_its_robots_slices_in_turn_each_robot_its_own_walk():
     # With the tripod of the features acting, each robot walks as it would alone: slice 2i of a
     # fleet of two is slice i of robot 0 (seed 4), slice 2i + 1 slice i of robot 1 (seed 5).
-    from freegait_learner.diagnose import feature_tripod
+    from freegait_lab.diagnose import feature_tripod
 
     def tripod(k, learner, situation, rng):
         return feature_tripod(situation)
@@ -446,7 +446,7 @@ def test_a_fleet_takes_its_robots_slices_in_turn_each_robot_its_own_walk():
 
 
 def test_gaits_acting_on_held_rules_act_on_the_rules_of_the_last_multiple():
-    from freegait_learner.fleet_learning import HeldRules, table
+    from freegait_lab.fleet_learning import HeldRules, table
 
     held = HeldRules(every=5)
     seen = []
@@ -464,13 +464,13 @@ def test_gaits_acting_on_held_rules_act_on_the_rules_of_the_last_multiple():
 
 
 def test_the_policy_search_walks_the_tripod_changed_in_one_situation_and_keeps_clear_gains():
-    from freegait_learner.diagnose import FeatureTripod, feature_tripod
+    from freegait_lab.diagnose import TablePolicy, feature_tripod
+    from freegait_lab.policy_search import best_change, words
     from freegait_learner.partial_rules import situation
-    from freegait_learner.policy_search import TablePolicy, best_change, words
 
     params = SCENARIOS["headings"]
-    unchanged = TablePolicy({})
-    walked, tripod = run(unchanged, params, 0, 300), run(FeatureTripod(), params, 0, 300)
+    unchanged = TablePolicy()
+    walked, tripod = run(unchanged, params, 0, 300), run("tripod", params, 0, 300)
     assert np.array_equal(walked.up, tripod.up)
     assert np.array_equal(walked.advance, tripod.advance)
     assert sum(unchanged.visits.values()) == 300
@@ -494,8 +494,8 @@ def test_the_policy_search_walks_the_tripod_changed_in_one_situation_and_keeps_c
 
 
 def test_the_policy_search_forks_the_robot_where_a_change_acts_and_follows_it():
-    from freegait_learner.diagnose import feature_tripod
-    from freegait_learner.policy_search import FORK_SLICES, Forks
+    from freegait_lab.diagnose import feature_tripod
+    from freegait_lab.policy_search import FORK_SLICES, Forks
     from freegait_sim.hexapod import Hexapod
 
     params, legs_145 = SCENARIOS["headings"], 0b001111000011

@@ -21,7 +21,7 @@ import numpy as np
 
 from freegait_driver.mujoco_body import Body
 from freegait_gait.strategies import STRATEGIES
-from freegait_learner.experiment import SCENARIOS, make_robot, run
+from freegait_lab.experiment import SCENARIOS, make_robot, run
 
 GIF_FPS = 20
 """Frames per second of the GIF; it shows every ``GIF_EVERY``-th control step (real time at

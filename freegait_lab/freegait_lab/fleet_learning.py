@@ -24,14 +24,14 @@ from itertools import product
 
 import numpy as np
 
-from freegait_learner.experiment import (
+from freegait_lab.experiment import (
     add_agent_arguments,
     agents_of,
     changed,
     learn,
     scenario_params,
 )
-from freegait_learner.learning_curve import first_reach, moving
+from freegait_lab.learning_curve import first_reach, moving
 from freegait_learner.partial_rules import evaluate
 
 

@@ -37,6 +37,7 @@ from __future__ import annotations
 
 import argparse
 import sys
+from collections import Counter
 from concurrent.futures import ProcessPoolExecutor
 from dataclasses import dataclass, field, replace
 
@@ -44,7 +45,7 @@ import numpy as np
 
 from freegait_gait.rules import ccn, relations
 from freegait_gait.strategies import Decision
-from freegait_learner.experiment import (
+from freegait_lab.experiment import (
     LEARNERS,
     add_agent_arguments,
     agents_of,
@@ -54,8 +55,8 @@ from freegait_learner.experiment import (
     run,
     scenario_params,
 )
+from freegait_lab.learning_curve import UNSEEN
 from freegait_learner.learned import Greedy, decision
-from freegait_learner.learning_curve import UNSEEN
 from freegait_learner.partial_rules import (
     ACTIONS,
     PartialRuleLearner,
@@ -142,20 +143,25 @@ def feature_tripod(situation: int) -> int:
     return int(np.flatnonzero(ACTIONS == up)[0])
 
 
-class FeatureTripod:
-    """``feature_tripod`` as a gait strategy (for ``experiment.run``); given a learner, it
-    records the value the learner gives each action it takes [m]."""
+class TablePolicy:
+    """``feature_tripod`` as a gait strategy (for ``experiment.run``), with the situations of
+    ``changes`` ({situation: action index}) acting otherwise; it counts the situations it meets
+    (``visits``) and, given a learner, records the value the learner gives each action it takes
+    [m] (its situations then of the learner's features)."""
 
-    name = "feature_tripod"
+    name = "table_policy"
 
-    def __init__(self, learner=None) -> None:
+    def __init__(self, changes: dict[int, int] | None = None, learner=None) -> None:
+        self.changes = changes or {}
         self.learner = learner
+        self.visits: Counter[int] = Counter()
         self.values: list[float] = []
 
     def decide(self, slice_: int, lifted, rear_margin) -> Decision:
         kind = "paper" if self.learner is None else self.learner.params.features
         s = situation(kind, lifted, rear_margin)
-        action = feature_tripod(s)
+        self.visits[s] += 1
+        action = self.changes.get(s, feature_tripod(s))
         if self.learner is not None:
             self.values.append(float(self.learner.values(s)[action]))
         return decision(action, rear_margin)
@@ -266,7 +272,7 @@ def _diagnose(job) -> dict[str, float]:
     robot = Hexapod(params)
     greedy = AgainstTripod(learner, robot)
     deployed = run(greedy, params, seed + UNSEEN, slices // 4, hexapod=robot).advance.mean()
-    along = FeatureTripod(learner)
+    along = TablePolicy(learner=learner)
     walked = run(along, params, seed + UNSEEN, slices // 4).advance
     tripod = walked.mean()
     # what the rules give the tripod's action along its own run, against what it gets there

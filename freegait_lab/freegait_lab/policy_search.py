@@ -1,6 +1,7 @@
 """policy_search: how far above the tripod the best policy of the paper's 12 features lies.
 
-The tripod is a policy of the 12 features (``diagnose.feature_tripod``), but not necessarily
+The tripod is a policy of the 12 features (``diagnose.feature_tripod``, walked as
+``diagnose.TablePolicy``), but not necessarily
 their best one. This is a direct policy search over a table of situations, started from it: each
 round walks the present policy on the random-heading scenario (``--seeds`` robots from
 ``--first-seed``, ``--slices`` each), takes the ``--situations`` it visits most, and measures
@@ -31,9 +32,9 @@ from concurrent.futures import ProcessPoolExecutor
 import numpy as np
 
 from freegait_gait.strategies import Decision
+from freegait_lab.diagnose import TablePolicy, feature_tripod
+from freegait_lab.experiment import fork_advance, run, scenario_params
 from freegait_learner import rulefile
-from freegait_learner.diagnose import feature_tripod
-from freegait_learner.experiment import fork_advance, run, scenario_params
 from freegait_learner.learned import decision
 from freegait_learner.partial_rules import (
     ACTIONS,
@@ -51,22 +52,6 @@ FORK_SLICES = 30
 average; a fork never does)."""
 GAMMAS = (0.5, 0.8, 0.9, 0.95)
 """Discounts the forks' differences are weighed with (0.5: the paper's)."""
-
-
-class TablePolicy:
-    """The feature tripod with the situations of ``changes`` ({situation: action index}) acting
-    otherwise; it counts the situations it meets (``visits``)."""
-
-    name = "table_policy"
-
-    def __init__(self, changes: dict[int, int]) -> None:
-        self.changes = changes
-        self.visits: Counter[int] = Counter()
-
-    def decide(self, slice_: int, lifted, rear_margin) -> Decision:
-        s = situation("paper", lifted, rear_margin)
-        self.visits[s] += 1
-        return decision(self.changes.get(s, feature_tripod(s)), rear_margin)
 
 
 def walk(job: tuple[dict[int, int], int, int]) -> tuple[float, Counter[int]]:
@@ -124,13 +109,17 @@ def legs(action: int) -> str:
     return ",".join(up) or "none"
 
 
+def standard_error(values: np.ndarray, axis: int = -1) -> np.ndarray:
+    """The standard error of the mean of ``values`` along ``axis`` (seeds)."""
+    return values.std(axis=axis, ddof=1) / math.sqrt(values.shape[axis])
+
+
 def best_change(gains: np.ndarray) -> int | None:
     """The change to keep, of ``gains`` (shape (changes, seeds): each change's gain on each
     robot): the one of largest mean gain, if that exceeds twice its standard error; else None."""
     mean = gains.mean(axis=1)
     best = int(np.argmax(mean))
-    se = gains[best].std(ddof=1) / math.sqrt(gains.shape[1])
-    return best if mean[best] > 2.0 * se else None
+    return best if mean[best] > 2.0 * standard_error(gains[best]) else None
 
 
 def search(args, pool: ProcessPoolExecutor, saved: rulefile.RuleFile | None) -> dict[int, int]:
@@ -159,7 +148,7 @@ def search(args, pool: ProcessPoolExecutor, saved: rulefile.RuleFile | None) -> 
             )
             - base
         )
-        mean, sd = gains.mean(axis=1), gains.std(axis=1, ddof=1)
+        mean, sd, se = gains.mean(axis=1), gains.std(axis=1, ddof=1), standard_error(gains)
         print("| situation | slices | action (up) | instead of | gain [mm/slice] | s.e. |")
         print("| --- | --- | --- | --- | --- | --- |")
         for k in np.argsort(-mean)[:5]:
@@ -167,7 +156,7 @@ def search(args, pool: ProcessPoolExecutor, saved: rulefile.RuleFile | None) -> 
             was = changes.get(s, feature_tripod(s))
             print(
                 f"| {words(s)} | {n} | {legs(a)} | {legs(was)} | {mean[k]:+.3f} ± {sd[k]:.3f} "
-                f"| {sd[k] / math.sqrt(len(seeds)):.3f} |"
+                f"| {se[k]:.3f} |"
             )
         best = best_change(gains)
         if best is None:
@@ -209,7 +198,7 @@ def check(args, changes: dict[int, int], pool: ProcessPoolExecutor) -> None:
         f"the tripod {advance[0].mean():.2f} ± {advance[0].std(ddof=1):.2f}, the policy found "
         f"{advance[1].mean():.2f} ± {advance[1].std(ddof=1):.2f} mm/slice; gain "
         f"{gain.mean():+.3f} ± {gain.std(ddof=1):.3f} (s.e. "
-        f"{gain.std(ddof=1) / math.sqrt(len(seeds)):.3f}), above the tripod on "
+        f"{standard_error(gain):.3f}), above the tripod on "
         f"{int((gain > 0).sum())} of {len(seeds)}"
     )
 

@@ -10,7 +10,7 @@ from pathlib import Path
 import numpy as np
 
 from freegait_gait.record import summarize
-from freegait_learner.learning_curve import moving
+from freegait_lab.learning_curve import moving
 
 
 def series(summary: dict, window: int) -> dict[str, np.ndarray]:

@@ -16,7 +16,7 @@ from itertools import product
 
 import numpy as np
 
-from freegait_learner.experiment import SCENARIOS, Trace, run, scenario_params
+from freegait_lab.experiment import SCENARIOS, Trace, run, scenario_params
 from freegait_sim.hexapod import HexapodParams
 
 WITHIN = 5
