@@ -51,8 +51,8 @@
     max_yaw_rate: 10.0
     # Seed of the simulated robot (initial posture, random terrain, headings).
     seed: 0
-    # Duration of a slice's motion on the body [s] (our choice, measured: at 0.5 s the body, stopping at every slice, tips onto two feet on random headings; docs/hardware.md).
-    slice_duration: 1.0
+    # Duration of a slice's motion on the body [s] (measured: the shortest of 1, 0.7, 0.5, 0.4, 0.3, 0.25 and 0.2 s at which the MuJoCo body, stopping at every slice, neither fell nor had its driver stop in 10 seeds x 300 slices of every gait on random headings; docs/hardware.md).
+    slice_duration: 0.4
     # Time a landing foot takes to come down from step_height [s].
     landing_duration: 0.1
     # Height a stepping foot is lifted to [m].

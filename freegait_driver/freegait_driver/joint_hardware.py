@@ -57,9 +57,11 @@ class JointHardwareParams(SimHardwareParams):
     """The plan's parameters (the kinematic sim's, ``SimHardwareParams``) and the legs'."""
 
     slice_duration: float = param(
-        1.0,
-        "Duration of a slice's motion on the body [s] (our choice, measured: at 0.5 s the body, "
-        "stopping at every slice, tips onto two feet on random headings; docs/hardware.md).",
+        0.4,
+        "Duration of a slice's motion on the body [s] (measured: the shortest of 1, 0.7, 0.5, "
+        "0.4, 0.3, 0.25 and 0.2 s at which the MuJoCo body, stopping at every slice, neither fell "
+        "nor had its driver stop in 10 seeds x 300 slices of every gait on random headings; "
+        "docs/hardware.md).",
     )
     landing_duration: float = param(
         0.1, "Time a landing foot takes to come down from step_height [s]."

@@ -60,13 +60,25 @@ def test_the_tripod_walks_the_body_on_random_headings_and_follows_the_plan():
     assert 0.035 < np.mean(measured) and abs(np.mean(measured) / np.mean(unblocked) - 1) < 0.1
     s = hardware.safety
     assert s.falls == 0 and s.max_tilt < math.radians(2) and s.max_slip < 0.01
-    assert s.min_margin > -math.inf  # three feet or more carried the body at every control step
     assert robot.counters["falls"] == 0 and "run_min_margin_m" in robot.counters
     assert 0.05 < robot.counters["slice_min_height_m"] < 0.062  # it stands at 0.06 m
     # the feet read from the body are where the plan put them, within 4 mm (a standing foot is
     # carried by how far it rolled: its centre stands a few mm beside the plan's point)
     assert np.abs(hardware.read().feet - plan.feet).max() < 0.004
     assert is_stable(~hardware.read().contact)
+
+
+def test_at_half_a_second_a_slice_three_feet_carry_the_body_at_every_control_step():
+    # docs/hardware.md, "The shortest safe slice": at the default 0.4 s the body, stopping at
+    # every slice, rests for moments on fewer than three loaded feet (no fall, no stop); at 0.5 s
+    # it does not
+    margins = {}
+    for duration in (0.5, MujocoHardwareParams.slice_duration):
+        hardware = MujocoHardware(MujocoHardwareParams(seed=1, slice_duration=duration, **HEADINGS))
+        tripod_walk(DriverRobot(hardware), 60)
+        assert hardware.safety.falls == 0
+        margins[duration] = hardware.safety.min_margin
+    assert margins[0.5] > 0.005 and margins[MujocoHardwareParams.slice_duration] == -math.inf
 
 
 def test_where_footholds_are_scarce_the_body_walks_on_the_plans_footholds():

@@ -3,6 +3,7 @@ model they were designed on, over seeds.
 
     physics [--strategies basic ccn tripod learned] [--rules out/rules.json]
             [--scenarios headings scarce] [--seeds 10] [--slices 300]
+            [--slice-duration 1 0.5] [--no-rolling]
 
 Each strategy walks each seed's robot of each scenario on the body (the driver's robot, its
 interlock included) for ``--slices`` slices; ``learned`` is the greedy gait of the rules in
@@ -62,11 +63,17 @@ def strategy_of(name: str, rules_file: str | None, seed: int):
 
 
 def walk(
-    name: str, scenario: str, seed: int, slices: int, rules_file: str | None, duration: float
+    name: str,
+    scenario: str,
+    seed: int,
+    slices: int,
+    rules_file: str | None,
+    duration: float,
+    rolling: bool = True,
 ) -> dict:
-    """One run on the body (slices of ``duration`` [s]): per-slice measured and planned advance
-    [m], and its safety."""
-    robot = make_robot("mujoco", SCENARIOS[scenario], slice_duration=duration)
+    """One run on the body (slices of ``duration`` [s], ``JointHardwareParams.rolling``):
+    per-slice measured and planned advance [m], and its safety."""
+    robot = make_robot("mujoco", SCENARIOS[scenario], slice_duration=duration, rolling=rolling)
     state, _ = robot.reset(seed=seed)
     strategy = strategy_of(name, rules_file, seed)
     measured, planned, stopped = [], [], False
@@ -137,6 +144,11 @@ def main(argv: list[str] | None = None) -> int:
         default=[MujocoHardwareParams.slice_duration],
         help="durations of a slice on the body [s], each measured in turn",
     )
+    parser.add_argument(
+        "--no-rolling",
+        action="store_true",
+        help="the plan's points are the feet's centres: no carrying them by how far the feet roll",
+    )
     parser.add_argument("--jobs", type=int, default=2, help="processes")
     args = parser.parse_args(argv)
     if "learned" in args.strategies and not args.rules:
@@ -144,14 +156,14 @@ def main(argv: list[str] | None = None) -> int:
     seeds = range(args.seeds)
     jobs = list(product(args.slice_duration, args.scenarios, args.strategies, seeds))
     with ProcessPoolExecutor(args.jobs) as pool:
-        work = [(n, sc, s, args.slices, args.rules, d) for d, sc, n, s in jobs]
+        work = [(n, sc, s, args.slices, args.rules, d, not args.no_rolling) for d, sc, n, s in jobs]
         runs = list(pool.map(_walk, work))
     by = {}
     for (duration, scenario, name, _), one in zip(jobs, runs, strict=True):
         by.setdefault((duration, scenario, name), []).append(one)
     print(
         f"MuJoCo body, {args.seeds} seeds x {args.slices} slices per run (a stopped run ends "
-        "there)\n\n"
+        f"there){', rolling off' if args.no_rolling else ''}\n\n"
         "| slice [s] | scenario | strategy | measured advance [mm/slice] | advance per second of "
         "the body [mm/s] | kinematic model, same commands | correlation by slice | mean error "
         "[mm] | falls | driver stopped | smallest stability margin [mm] | largest slip [mm] |\n"

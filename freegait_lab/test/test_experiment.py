@@ -6,6 +6,7 @@ import re
 import numpy as np
 import pytest
 
+from freegait_driver.mujoco_hardware import MujocoHardwareParams
 from freegait_lab.compare import marginal_after_changes, paired, table
 from freegait_lab.diagram import fig2_offsets
 from freegait_lab.diagram import main as diagram_main
@@ -218,7 +219,9 @@ def test_benchmark_rows_at_the_rule_cap():
         "ccn on the MuJoCo body",
     ]
     by = dict(zip(names, rows[1:-2], strict=True))
-    assert rows[-2]["rules"] == 400 and rows[-1]["simulated"] > 1.0  # a slice and its landing
+    body = MujocoHardwareParams()
+    # a slice and its landing
+    assert rows[-2]["rules"] == 400 and rows[-1]["simulated"] > body.slice_duration + 0.1
     # times are figures to print, not to test: a machine's speed varies, and over this short
     # window the difference of two runs that gives a time per slice can come out negative
     assert all(math.isfinite(r["seconds"]) for r in rows)
@@ -392,15 +395,22 @@ def test_the_harness_walks_and_learns_on_the_mujoco_body(capsys):
     assert trained.learner.rules.updates[0] == 30 - wait  # it learned every slice on the body
     with pytest.raises(ValueError, match="robot must be one of"):
         make_robot("wooden", params)
-    assert physics_main(["--seeds", "1", "--slices", "6", "--strategies", "tripod",
-                         "--scenarios", "headings", "--jobs", "1"]) == 0  # fmt: skip
-    out = capsys.readouterr().out
-    cells = next(line for line in out.splitlines() if line.startswith("| 1 | headings | tripod"))
-    cells = [c.strip() for c in cells.strip("|").split("|")]
-    per_slice, per_second = float(cells[3].split()[0]), float(cells[4])
-    assert per_slice > 20 and cells[8] == "0" and cells[9] == "0 of 1"
-    assert 0.5 * per_slice < per_second < per_slice  # a slice takes the body over a second
-    assert "the kinematic model" in out.splitlines()[-1]
+    duration, advance = MujocoHardwareParams.slice_duration, {}
+    for rolling in ([], ["--no-rolling"]):
+        assert physics_main(["--seeds", "1", "--slices", "6", "--strategies", "tripod",
+                             "--scenarios", "headings", "--jobs", "1", *rolling]) == 0  # fmt: skip
+        out = capsys.readouterr().out
+        row = f"| {duration:g} | headings | tripod"
+        cells = next(line for line in out.splitlines() if line.startswith(row))
+        cells = [c.strip() for c in cells.strip("|").split("|")]
+        per_slice, per_second = float(cells[3].split()[0]), float(cells[4])
+        assert per_slice > 20 and cells[8] == "0" and cells[9] == "0 of 1"
+        # a slice is its motion, its landing (0.1 s) and the wait for load (at most 0.15 s)
+        assert per_slice / (duration + 0.25) < per_second < per_slice / duration
+        assert "the kinematic model" in out.splitlines()[-1]
+        assert ("rolling off" in out.splitlines()[0]) == bool(rolling)
+        advance[bool(rolling)] = per_slice
+    assert advance[True] > advance[False]  # the feet's roll carries the body further
 
 
 def test_the_body_is_drawn_from_its_poses(tmp_path):
@@ -410,8 +420,11 @@ def test_the_body_is_drawn_from_its_poses(tmp_path):
     from freegait_lab.body_picture import record
 
     frames = record("tripod", "headings", 0, 1)
-    # one frame per 10 ms control step of the slice: the landing (none) and the 1 s of motion
-    assert 100 <= len(frames) <= 130
+    # one frame per 10 ms control step of the slice: the landing (none: the first slice's legs
+    # stand) and the motion (0.4 s), with the wait for load (at most 0.15 s)
+    body = MujocoHardwareParams()
+    steps = round(body.slice_duration / body.control_period)
+    assert steps <= len(frames) <= steps + 30
     assert all(f.legs.shape == (6, 3, 2) and f.outline.shape == (5, 2) for f in frames)
     # mid-slice, the tripod {1, 4, 5} is in the air: the body stands on 2, 3, 6, its centre of
     # mass inside their triangle
