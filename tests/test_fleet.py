@@ -121,7 +121,9 @@ def test_a_lockstep_fleet_of_four_loses_no_slice(graph, tmp_path):
                 or all(s.latest >= 300 for s in learner.streams)
             ),
             timeout=60,
-            progress=lambda: sum(s.latest for s in learner.streams),
+            # the slowest robot's: a robot that stalls fails the test, and the others walking
+            # on do not keep it waiting
+            progress=lambda: min(s.latest for s in learner.streams),
         )
     finally:
         launcher.send_signal(signal.SIGINT)
