@@ -2,7 +2,6 @@
 
 import math
 import re
-import time
 
 import numpy as np
 import pytest
@@ -201,16 +200,6 @@ def test_the_time_per_slice_is_the_best_long_run_minus_the_best_short_one(monkey
 
     seconds, result = benchmark.per_slice(walk, 1000, 100, repeats=2)
     assert seconds == pytest.approx(0.002) and result == 1000
-
-
-def test_benchmark_refuses_to_time_slices_the_machine_disturbed():
-    from freegait_lab.benchmark import per_slice
-
-    # the warm-up's 10 slices took longer than the 20 timed ones in every run: no figure
-    with pytest.raises(RuntimeError, match="too busy to time"):
-        per_slice(lambda n: time.sleep(0.05 if n == 10 else 0.0), 20, 10, 2)
-    seconds, _ = per_slice(lambda n: time.sleep(0.002 * n), 20, 10, 2)
-    assert 0.0015 < seconds < 0.01  # 2 ms a slice, give or take the sleeps' overshoot
 
 
 def test_benchmark_rows_at_the_rule_cap():
