@@ -232,8 +232,7 @@ def main(argv: list[str] | None = None) -> int:
             bridged.append(
                 through_bridge(name, seed, args.slices, args.rules, args, args.domain + k % 2)
             )
-            inside.append(walk(name, "headings", seed, args.slices, args.rules,
-                               MujocoHardwareParams.slice_duration))  # fmt: skip
+            inside.append(walk(name, "headings", seed, args.slices, args.rules, {}))
             b, i = bridged[-1], inside[-1]
             print(f"  seed {seed}: bridge {b['measured'].mean() * 1000:.2f} (true "
                   f"{b['true'].mean() * 1000:.2f}) over {len(b['measured'])} slices, in-process "

@@ -68,12 +68,11 @@ def walk(
     seed: int,
     slices: int,
     rules_file: str | None,
-    duration: float,
-    rolling: bool = True,
+    body: dict,
 ) -> dict:
-    """One run on the body (slices of ``duration`` [s], ``JointHardwareParams.rolling``):
-    per-slice measured and planned advance [m], and its safety."""
-    robot = make_robot("mujoco", SCENARIOS[scenario], slice_duration=duration, rolling=rolling)
+    """One run on the body (``body``: its parameters other than the defaults,
+    ``MujocoHardwareParams``): per-slice measured and planned advance [m], and its safety."""
+    robot = make_robot("mujoco", SCENARIOS[scenario], **body)
     state, _ = robot.reset(seed=seed)
     strategy = strategy_of(name, rules_file, seed)
     measured, planned, stopped = [], [], False
@@ -156,7 +155,9 @@ def main(argv: list[str] | None = None) -> int:
     seeds = range(args.seeds)
     jobs = list(product(args.slice_duration, args.scenarios, args.strategies, seeds))
     with ProcessPoolExecutor(args.jobs) as pool:
-        work = [(n, sc, s, args.slices, args.rules, d, not args.no_rolling) for d, sc, n, s in jobs]
+        off = {"rolling": False} if args.no_rolling else {}
+        work = [(n, sc, s, args.slices, args.rules, {"slice_duration": d} | off)
+                for d, sc, n, s in jobs]  # fmt: skip
         runs = list(pool.map(_walk, work))
     by = {}
     for (duration, scenario, name, _), one in zip(jobs, runs, strict=True):
