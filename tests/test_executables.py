@@ -239,6 +239,21 @@ def test_learning_graph_as_processes_walks_in_realtime(graph, tmp_path):
     assert code == 0, out
 
 
+def test_bridge_walks_the_body_through_ros2_control_as_it_walks_in_process(domain_id):
+    # docs/hardware.md, "Through the bridge, measured": the stand-in and the driver as
+    # processes over DDS, against the same seed on the body in-process
+    bridge = start("freegait_lab", "bridge", "--strategies", "tripod", "--seeds", "1",
+                   "--slices", "5", "--realtime-factor", "3", "--domain", str(domain_id),
+                   domain=domain_id)  # fmt: skip
+    text, _ = bridge.communicate(timeout=240)
+    assert bridge.returncode == 0, text
+    cells = next(line for line in text.splitlines() if line.startswith("| tripod |"))
+    cells = [c.strip() for c in cells.strip("|").split("|")]
+    true, inside = float(cells[2].split()[0]), float(cells[3].split()[0])
+    assert true > 10 and abs(true / inside - 1) < 0.05, text  # it walked, as in-process
+    assert cells[5:7] == ["0, 0", "0 of 1, 0 of 1"], text  # no fall, no stop either way
+
+
 def test_graph_bench_measures_the_round_trip_and_the_graphs_against_it(tmp_path, domain_id):
     out = tmp_path / "bench.json"
     bench = start("freegait_lab", "graph_bench", "--seconds", "1", "--warmup", "0.5",
