@@ -1,16 +1,16 @@
 """benchmark: what each learner costs per slice, in time and memory, against the hand-coded ccn
 gait measured in the same run.
 
-Time per slice is the marginal cost of the slices after ``--warmup`` (the partial-rule learner
-holds its cap of mu = 3000 rules by then): a run of ``--slices`` slices minus a run of ``--warmup``
-slices of the same seed, best of ``--repeats``, on the paper's random-heading scenario. It
-includes the simulated robot, as the loop does. Memory is what the agent has learned: the rule
-arrays, or the Q table's rows. Each learner is measured on each feature set (``features``). The
-row before the last is the ``learned`` strategy acting alone (no learning), as the gait node
-does, on the rules the first learner row ended with (at the cap), over the same slices. The
-last row is ccn on the MuJoCo body (freegait_driver.mujoco_hardware) instead of the kinematic
-model: its slices after ``--body-warmup`` of ``--body-slices``, best of ``--repeats``, also in
-slices per second and as a realtime factor (the body's time per wall-clock time).
+Time per slice is the time of the slices from ``--warmup`` on (the partial-rule learner holds its
+cap of mu = 3000 rules by then) in a run of ``--slices`` slices, timed inside the run, best of
+``--repeats``, on the paper's random-heading scenario. It includes the simulated robot, as the loop
+does. Memory is what the agent has learned: the rule arrays, or the Q table's rows. Each learner is
+measured on each feature set (``features``). The row before the last is the ``learned`` strategy
+acting alone (no learning), as the gait node does, on the rules the first learner row ended with
+(at the cap), over the same slices. The last row is ccn on the MuJoCo body
+(freegait_driver.mujoco_hardware) instead of the kinematic model: its slices after
+``--body-warmup`` of ``--body-slices``, best of ``--repeats``, also in slices per second and as a
+realtime factor (the body's time per wall-clock time).
 """
 
 from __future__ import annotations
@@ -20,6 +20,7 @@ import sys
 import time
 from collections.abc import Callable
 
+from freegait_gait.strategies import STRATEGIES, Decision
 from freegait_lab.experiment import (
     LEARNERS,
     SCENARIOS,
@@ -34,21 +35,52 @@ from freegait_learner.learned import Learned
 from freegait_learner.partial_rules import FEATURES, PartialRuleLearner, RuleSet
 
 
-def per_slice(walk: Callable[[int], object], slices: int, warmup: int, repeats: int):
-    """Seconds per slice of ``walk(n)`` over the slices after ``warmup``: the best of
-    ``repeats`` runs of ``slices`` minus the best of as many runs of ``warmup`` (the best of each
-    apart: the least disturbed runs; the best of their differences would pick a run whose
-    warm-up was disturbed and come out too small, even negative), and what ``walk(slices)``
-    returned."""
-    short, long, result = float("inf"), float("inf"), None
+def per_slice(
+    walk: Callable[[int, Callable[[], None]], object], slices: int, warmup: int, repeats: int
+):
+    """Seconds per slice of the slices from ``warmup`` on in ``walk(slices, lap)``, which calls
+    ``lap()`` as each slice begins (timed from the start of slice ``warmup`` to that of the last,
+    so that what the walk does after its slices is not counted): the best of ``repeats`` runs
+    (the least disturbed), and what the last walk returned. Timed inside one run, not as a long
+    run minus a short one: this machine's speed moves by a fifth from one run to the next, and
+    the difference of two runs multiplies that by slices / (slices - warmup)."""
+    best, result, laps = float("inf"), None, []
+
+    def lap() -> None:
+        laps.append(time.perf_counter())
+
     for _ in range(repeats):
-        start = time.perf_counter()
-        walk(warmup)
-        middle = time.perf_counter()
-        result = walk(slices)
-        end = time.perf_counter()
-        short, long = min(short, middle - start), min(long, end - middle)
-    return (long - short) / (slices - warmup), result
+        laps.clear()
+        result = walk(slices, lap)
+        best = min(best, laps[slices - 1] - laps[warmup])
+    return best / (slices - 1 - warmup), result
+
+
+class Lapped:
+    """A gait strategy that calls ``lap()`` as it decides each slice, then decides as
+    ``strategy`` does."""
+
+    def __init__(self, strategy, lap: Callable[[], None]) -> None:
+        self.strategy, self.lap = strategy, lap
+
+    def decide(self, *args) -> Decision:
+        self.lap()
+        return self.strategy.decide(*args)
+
+
+class LappedLearning:
+    """A ``learn`` watch that calls ``lap()`` as each slice begins (the first, and after each
+    slice learned)."""
+
+    def __init__(self, lap: Callable[[], None]) -> None:
+        self.lap = lap
+        lap()
+
+    def acted(self, *args) -> None:
+        pass
+
+    def learned(self, k: int, learner) -> None:
+        self.lap()
 
 
 def learned_bytes(learner) -> tuple[int | None, int]:
@@ -74,12 +106,19 @@ def measure(
     (``experiment.agents_of``)."""
     agents = agents or {}
     scenario = SCENARIOS["headings"]
-    seconds, _ = per_slice(lambda n: run("ccn", scenario, seed, n), slices, warmup, repeats)
+    seconds, _ = per_slice(
+        lambda n, lap: run(Lapped(STRATEGIES["ccn"](), lap), scenario, seed, n),
+        slices,
+        warmup,
+        repeats,
+    )
     rows = [{"name": "ccn (hand-coded)", "seconds": seconds, "rules": None, "bytes": None}]
     for agent, kind in ((a, k) for a in LEARNERS for k in FEATURES):
         params = agents.get(agent, {}) | {"features": kind}
         seconds, result = per_slice(
-            lambda n, agent=agent, params=params: learn(agent, scenario, seed, n, **params),
+            lambda n, lap, agent=agent, params=params: learn(
+                agent, scenario, seed, n, watch=LappedLearning(lap), **params
+            ),
             slices,
             warmup,
             repeats,
@@ -93,7 +132,9 @@ def measure(
     # with (at the cap), the robot and the rest as in ccn's row
     learner = rows[1]["learner"]
     seconds, _ = per_slice(
-        lambda n: run(Learned.fixed(learner.rules, learner.params), scenario, seed, n),
+        lambda n, lap: run(
+            Lapped(Learned.fixed(learner.rules, learner.params), lap), scenario, seed, n
+        ),
         slices,
         warmup,
         repeats,
@@ -101,9 +142,9 @@ def measure(
     rows.append({"name": "learned strategy, acting on the paper features' partial rules",
                  "seconds": seconds, "rules": len(learner.rules), "bytes": None})  # fmt: skip
 
-    def walk_body(n: int):
+    def walk_body(n: int, lap: Callable[[], None]):
         robot = make_robot("mujoco", scenario)
-        run("ccn", scenario, seed, n, hexapod=robot)
+        run(Lapped(STRATEGIES["ccn"](), lap), scenario, seed, n, hexapod=robot)
         return robot
 
     seconds, robot = per_slice(walk_body, *body, repeats)
@@ -143,10 +184,10 @@ def main(argv: list[str] | None = None) -> int:
     )
     add_agent_arguments(parser)
     args = parser.parse_args(argv)
-    if not 0 < args.warmup < args.slices:
-        parser.error("need 0 < --warmup < --slices")
-    if not 0 < args.body_warmup < args.body_slices:
-        parser.error("need 0 < --body-warmup < --body-slices")
+    if not 0 < args.warmup < args.slices - 1:
+        parser.error("need 0 < --warmup < --slices - 1")
+    if not 0 < args.body_warmup < args.body_slices - 1:
+        parser.error("need 0 < --body-warmup < --body-slices - 1")
     agents = agents_of(parser, args, list(LEARNERS))
     body = (args.body_slices, args.body_warmup)
     rows = measure(args.slices, args.warmup, args.repeats, args.seed, body, agents)

@@ -186,20 +186,31 @@ def test_a_preset_is_the_partial_rules_and_the_sets_go_on_top_for_every_agent_th
     assert agent_params("partial_rules", {}) == {}  # the defaults
 
 
-def test_the_time_per_slice_is_the_best_long_run_minus_the_best_short_one(monkeypatch):
+def test_the_time_per_slice_is_that_of_the_slices_after_the_warmup_in_the_least_disturbed_run(
+    monkeypatch,
+):
     from freegait_lab import benchmark
 
-    # A clock the walks advance: 2 ms a slice, and a disturbance of 0.5 s in the first warm-up.
-    # The best difference of one repeat's runs would take that repeat: (2.0 - 0.7) / 900 slices.
-    clock, disturbed = [0.0], [0.5]
+    # A clock the walks advance: 2 ms a slice; the first run is disturbed by 0.5 s in its timed
+    # slices, the second by 3 s in its warm-up and by 1 s after its last slice (neither counts).
+    clock, runs = [0.0], []
     monkeypatch.setattr(benchmark.time, "perf_counter", lambda: clock[0])
 
-    def walk(n):
-        clock[0] += 0.002 * n + (disturbed.pop() if disturbed and n == 100 else 0.0)
-        return n
+    def walk(n, lap):
+        runs.append(n)
+        for k in range(n):
+            lap()
+            clock[0] += 0.002 + {(1, 500): 0.5, (2, 50): 3.0}.get((len(runs), k), 0.0)
+        clock[0] += 1.0 * (len(runs) == 2)
+        return len(runs)
 
     seconds, result = benchmark.per_slice(walk, 1000, 100, repeats=2)
-    assert seconds == pytest.approx(0.002) and result == 1000
+    assert seconds == pytest.approx(0.002) and result == 2 and runs == [1000, 1000]
+    seconds, _ = benchmark.per_slice(walk, 1000, 100, repeats=1)  # a third run: not disturbed
+    assert seconds == pytest.approx(0.002)
+    runs.clear()
+    seconds, _ = benchmark.per_slice(walk, 1000, 100, repeats=1)  # the first: disturbed
+    assert seconds == pytest.approx(0.002 + 0.5 / 899)
 
 
 def test_benchmark_rows_at_the_rule_cap():
@@ -222,9 +233,9 @@ def test_benchmark_rows_at_the_rule_cap():
     body = MujocoHardwareParams()
     # a slice and its landing
     assert rows[-2]["rules"] == 400 and rows[-1]["simulated"] > body.slice_duration + 0.1
-    # times are figures to print, not to test: a machine's speed varies, and over this short
-    # window the difference of two runs that gives a time per slice can come out negative
-    assert all(math.isfinite(r["seconds"]) for r in rows)
+    # times are figures to print, not to test (a machine's speed varies): timed inside a run,
+    # each is a positive time
+    assert all(0 < r["seconds"] < math.inf for r in rows)
     for kind in ("paper", "margins"):
         partial, q = by[f"partial_rules, {kind} features"], by[f"q_learning, {kind} features"]
         assert partial["rules"] == 400  # mu, reached within the warm-up
