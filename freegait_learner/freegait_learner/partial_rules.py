@@ -595,7 +595,9 @@ class PartialRuleLearner:
         """Back under the cap mu: first rules that a more general rule predicts as well, then the
         least relevant; never the empty rule or the initial ones. Candidates are tested for
         redundancy from the least relevant up, a block at a time, until enough are found (the
-        test is N x block)."""
+        test is N x block): blocks of 16 candidates, then twice as many each time up to 512, as
+        the few rules needed (at most tau) are mostly among the first 16 (a block's redundant
+        rules are kept in their order, so the rules dropped do not depend on the blocks)."""
         r, p = self.rules, self.params
         extra = len(r) - p.mu
         relevance = 1.0 / (1.0 + r.blended_error(p))
@@ -605,7 +607,9 @@ class PartialRuleLearner:
         mask = r.view_mask | r.command_mask << width
         values = r.view_values | r.command_values << width
         redundant: list[int] = []
-        for block in np.array_split(order, max(1, len(order) // 128)):
+        start, size = 0, 16
+        while start < len(order):
+            block, start, size = order[start : start + size], start + size, min(2 * size, 512)
             # general[g, w]: rule g's view and command are subsets of rule w's, and g predicts w's
             # value within the threshold with an error no larger
             general = (mask[:, None] & ~mask[block]) == 0
