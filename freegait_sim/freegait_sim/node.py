@@ -148,7 +148,9 @@ class RobotNode(Node):
         self.create_timer(1.0, self.every_second)
         self.slice_a_second_ago: int | None = None
         self.outlines = robot.nominal[:, None, :] + robot.workspaces.outline()
-        self.publish_slice(robot.observe(), self.get_clock().now().to_msg(), (0.0, 0.0, 0.0))
+        state, stamp = robot.observe(), self.get_clock().now().to_msg()
+        self.states_msg = conversions.leg_states_to_msg(state, stamp, config.base_frame)
+        self.publish_slice(state, stamp, (0.0, 0.0, 0.0))
 
     # -- callbacks --------------------------------------------------------------------------
 
@@ -179,9 +181,10 @@ class RobotNode(Node):
     # -- work -------------------------------------------------------------------------------
 
     def run_slice(self, command: StepCommand | None) -> None:
-        """Execute (or hold) the current slice; publish the next state, then the slice's outcome
-        and its experience (the leg states first: in lockstep the gait's answer to them is the
-        next slice's start, so the rest is published while the gait works on it)."""
+        """Execute (or hold) the current slice; publish its experience, then the next state and
+        the slice's outcome. The experience first: in the learning graph the learner's rules
+        learned from it are what the gait's answer to the next state waits for, and in the
+        hand-coded graph no one takes it."""
         before = self.states_msg
         executed = before.slice
         if command is None:
@@ -191,21 +194,21 @@ class RobotNode(Node):
             if info["rejected"]:
                 self.report(f"slice {executed}: {info['rejected']}; robot holds")
         stamp = self.get_clock().now().to_msg()
-        self.publish_slice(state, stamp, info["twist"])
+        self.states_msg = conversions.leg_states_to_msg(state, stamp, self.config.base_frame)
         reward = conversions.reward_to_msg(executed, info, stamp)
-        self.pub_reward.publish(reward)
         self.pub_experience.publish(
             Experience(header=reward.header, slice=executed, state=before, reward=reward,
                        next_state=self.states_msg)
         )  # fmt: skip
+        self.publish_slice(state, stamp, info["twist"])
+        self.pub_reward.publish(reward)
 
     def publish_slice(self, state, stamp, twist: tuple[float, float, float]) -> None:
-        """Publish the leg states that open the next slice (kept as ``states_msg``: the node's
-        current slice), then odometry and tf (the pose after the last slice, whose motion was
-        ``twist``) and markers. Odometry, tf and markers are built only when someone subscribes
-        to them (a lockstep run needs none of them, and building them takes time every slice)."""
+        """Publish the leg states that open the next slice (``states_msg``: the node's current
+        slice), then odometry and tf (the pose after the last slice, whose motion was ``twist``)
+        and markers. Odometry, tf and markers are built only when someone subscribes to them (a
+        lockstep run needs none of them, and building them takes time every slice)."""
         c = self.config
-        self.states_msg = conversions.leg_states_to_msg(state, stamp, c.base_frame)
         self.pub_states.publish(self.states_msg)
         if self.pub_odom.get_subscription_count() or self.pub_tf.get_subscription_count():
             odom, tf = conversions.odometry(
