@@ -143,6 +143,11 @@ class RuleTraffic(Node):
     def on_rules(self, data: bytes) -> None:
         self.bytes += len(data)
 
+    def matched(self) -> bool:
+        """Whether both subscriptions have found the learner's publishers (discovery can take
+        seconds here: bytes sent before are not counted)."""
+        return all(sub.get_publisher_count() > 0 for sub in self.subscriptions)
+
 
 class FleetRewards(Node):
     """An outside subscriber to every robot's rewards: (time, robot, advance [m], held, slice) of
@@ -308,6 +313,10 @@ def graph_rate(
         if not clock.ticks:
             raise RuntimeError(f"{graph}: no slice count within 60 s")
         pids = _node_pids(launcher)
+        if "learner_node" in pids:  # its rules counted from the window's start
+            session.spin_for(60.0, until=traffic.matched)
+            if not traffic.matched():
+                raise RuntimeError(f"{graph}: the learner's rules not matched within 60 s")
         return measure(session, lambda: clock.ticks[-1], pids, seconds, warmup, traffic)
     finally:
         session.close()
