@@ -155,6 +155,38 @@ def test_creation_and_elimination_invariants():
     assert created > 100 and removed > 50  # both mechanisms were exercised
 
 
+def test_elimination_drops_the_rules_its_definition_says_whatever_the_blocks():
+    # Against the definition, rule by rule: the non-initial rules from the least relevant up
+    # (ties: the lower row), those that a more general rule (view and command subsets) predicts
+    # within ``redundancy`` with an error no larger first, then the rest, the first ``extra`` of
+    # them; on the rules of a learning run, with a cap that leaves more to drop than the first
+    # block of candidates holds.
+    learner = next(s for k, s in enumerate(walk(PartialRuleLearner(), 800)) if k == 799)
+    r, extra = learner.rules, 60
+    params = PartialRuleParams(mu=len(r) - extra)
+    eps = r.blended_error(params)
+    order = sorted(range(r.n_initial, len(r)), key=lambda w: (1.0 / (1.0 + eps[w]), w))
+
+    def covers(g, w):
+        return (
+            g != w
+            and r.view_mask[g] & ~r.view_mask[w] == 0
+            and r.view_values[w] & r.view_mask[g] == r.view_values[g]
+            and r.command_mask[g] & ~r.command_mask[w] == 0
+            and r.command_values[w] & r.command_mask[g] == r.command_values[g]
+            and abs(r.q[g] - r.q[w]) < params.redundancy
+            and r.e[g] <= r.e[w]
+        )
+
+    redundant = [w for w in order if any(covers(g, w) for g in range(len(r)))]
+    expected = (redundant + [w for w in order if w not in redundant])[:extra]
+    assert 16 < extra < len(redundant)  # more than the first block can give, and enough to find
+    ids = r.ids[expected].tolist()
+    eliminating = PartialRuleLearner(params, r)
+    eliminating._eliminate()
+    assert eliminating.removed_ids == ids and len(r) == params.mu
+
+
 def test_a_consolidating_learner_creates_no_rule_and_averages_its_updates():
     learner = PartialRuleLearner(PartialRuleParams(**PAPER | {"consolidate": 200}))
     created = [len(learner.created_ids) for learner in walk(learner, 400)]
