@@ -609,7 +609,8 @@ class PartialRuleLearner:
         redundant: list[int] = []
         start, size = 0, 16
         while start < len(order):
-            block, start, size = order[start : start + size], start + size, min(2 * size, 512)
+            block = order[start : start + size]
+            start, size = start + size, min(2 * size, 512)
             # general[g, w]: rule g's view and command are subsets of rule w's, and g predicts w's
             # value within the threshold with an error no larger
             general = (mask[:, None] & ~mask[block]) == 0
