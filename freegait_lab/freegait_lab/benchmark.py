@@ -42,8 +42,8 @@ def per_slice(
     ``lap()`` as each slice begins (timed from the start of slice ``warmup`` to that of the last,
     so that what the walk does after its slices is not counted): the best of ``repeats`` runs
     (the least disturbed), and what the last walk returned. Timed inside one run, not as a long
-    run minus a short one: this machine's speed moves by a fifth from one run to the next, and
-    the difference of two runs multiplies that by slices / (slices - warmup)."""
+    run minus a short one: a machine's speed moves from one run to the next, and the difference
+    of two runs multiplies that swing by slices / (slices - warmup)."""
     best, result, laps = float("inf"), None, []
 
     def lap() -> None:

@@ -184,7 +184,7 @@ class RobotNode(Node):
         """Execute (or hold) the current slice; publish its experience, then the next state and
         the slice's outcome. The experience first: in the learning graph the learner's rules
         learned from it are what the gait's answer to the next state waits for, and in the
-        hand-coded graph no one takes it."""
+        hand-coded graph only a recorder takes it."""
         before = self.states_msg
         executed = before.slice
         if command is None:
