@@ -54,12 +54,14 @@ def unstable_pairs(up: Sequence[bool]) -> list[tuple[int, int]]:
     return pairs
 
 
-def is_stable(up: Sequence[bool]) -> bool:
-    """The stability rule: no two neighbouring legs are in the air at the same time."""
-    return not unstable_pairs(up)
-
-
 STABLE_UP_MASKS: tuple[int, ...] = tuple(
-    m for m in range(64) if is_stable([bool(m >> i & 1) for i in range(6)])
+    m for m in range(64) if not unstable_pairs([bool(m >> i & 1) for i in range(6)])
 )
 """The 18 sets of legs that may be in the air together, as bit masks (bit leg - 1)."""
+
+_STABLE = frozenset(STABLE_UP_MASKS)
+
+
+def is_stable(up: Sequence[bool]) -> bool:
+    """The stability rule: no two neighbouring legs are in the air at the same time."""
+    return up_mask(up) in _STABLE

@@ -35,6 +35,8 @@ class Workspaces:
         self.basis = np.stack([t, u], axis=1)  # (6, 2, 2): rows t and u of each leg
         # N p: the offset in units of the semi-axes, so the workspace is |N p| <= 1
         self._normalise = self.basis / self.semi_axes[None, :, None]
+        self._rows = [self._normalise[:, i, j].copy() for i in (0, 1) for j in (0, 1)]
+        """The four entries of N over the legs, shape (6,) each, for ``exit_distance``."""
         self.extent = float(self.semi_axes.max())
         """Half side of a square around each nominal point that holds its workspace [m]."""
 
@@ -57,10 +59,10 @@ class Workspaces:
         l = (-P.W + sqrt((P.W)^2 - W.W (P.P - 1))) / W.W. A foot outside (no crossing ahead of
         it) has 0. (Written out per component: this runs several times a slice.)
         """
-        n = self._normalise
+        n00, n01, n10, n11 = self._rows
         p0, p1, w0, w1 = p[:, 0], p[:, 1], w[:, 0], w[:, 1]
-        pt, pu = n[:, 0, 0] * p0 + n[:, 0, 1] * p1, n[:, 1, 0] * p0 + n[:, 1, 1] * p1
-        wt, wu = n[:, 0, 0] * w0 + n[:, 0, 1] * w1, n[:, 1, 0] * w0 + n[:, 1, 1] * w1
+        pt, pu = n00 * p0 + n01 * p1, n10 * p0 + n11 * p1
+        wt, wu = n00 * w0 + n01 * w1, n10 * w0 + n11 * w1
         pw, ww = pt * wt + pu * wu, wt * wt + wu * wu
         disc = np.maximum(pw * pw - ww * (pt * pt + pu * pu - 1.0), 0.0)
         return np.maximum((np.sqrt(disc) - pw) / ww, 0.0)
@@ -122,7 +124,9 @@ def support_directions(points: np.ndarray, v: np.ndarray, w: float) -> np.ndarra
     """d_i = v̂ + ω̂ × r_i for the body-frame points r_i, shape (6, 2): how far and where each
     point moves per unit of advance while supporting (SPEC §1)."""
     if w == 0.0:
-        return np.broadcast_to(v, points.shape)
+        d = np.empty(points.shape)
+        d[:] = v  # (np.broadcast_to is several times slower on six rows)
+        return d
     return v + w * (points[:, ::-1] * [-1.0, 1.0])
 
 
@@ -147,4 +151,4 @@ def rear_margins(
 
 def fallback(v: np.ndarray) -> np.ndarray:
     """A direction for points that do not move (only reachable with a linear part)."""
-    return v if np.any(v) else np.array([1.0, 0.0])
+    return v if v[0] or v[1] else np.array([1.0, 0.0])

@@ -299,9 +299,9 @@ class Hexapod:
             s.counters["rejected_unstable"] += 1
             pairs = ", ".join(f"{a}-{b}" for a, b in unstable_pairs(up))
             return self._hold(f"unstable command: neighbours {pairs} both up")
-        stuck = self.land([LEGS[i] for i in np.flatnonzero(s.lifted & ~up)])
+        stuck = self.land([LEGS[i] for i in (s.lifted & ~up).nonzero()[0]])
         state, advance, terminated, truncated, info = self.lift(
-            [LEGS[i] for i in np.flatnonzero(up & ~s.lifted)]
+            [LEGS[i] for i in (up & ~s.lifted).nonzero()[0]]
         )
         info |= {"stuck": stuck, "executed": up.tolist()}
         return state, advance, terminated, truncated, info
@@ -341,7 +341,7 @@ class Hexapod:
         # no step next to a leg that stays up (for want of a foothold)
         cancelled = [
             LEGS[i]
-            for i in np.flatnonzero(triggers)
+            for i in triggers.nonzero()[0]
             if any(lifted[n - 1] for n in NEIGHBOURS[LEGS[i]])
         ]
         for leg in cancelled:
@@ -352,8 +352,8 @@ class Hexapod:
             reach, rate, landing = self._landing(v, w)
             # each stepper's displacement along its unit direction, in units of advance (a foot
             # that supports moves |d_i| per unit): our choice, see docs/model.md
-            along = np.sum((landing - offsets) * reach, axis=1) / np.maximum(rate, MIN_RATE)
-            stepped = float(np.sum(along[triggers]))
+            along = ((landing - offsets) * reach).sum(axis=1) / np.maximum(rate, MIN_RATE)
+            stepped = float(along[triggers].sum())
             offsets[triggers] = landing[triggers]
         lifted |= triggers
         assert is_stable(lifted), "interlock: an unstable configuration was about to execute"
@@ -365,7 +365,7 @@ class Hexapod:
         d_hat, speed = unit(d, fallback(v))
         margin = self.workspaces.exit_distance(offsets, -d_hat)
         moving = support & (speed > 1e-12)
-        limit = float(np.min(margin[moving] / speed[moving], initial=math.inf))
+        limit = float((margin[moving] / speed[moving]).min(initial=math.inf))
         advance = min(wanted, limit)
         offsets[support] -= advance * d[support]
         blocked = advance < wanted - 1e-12  # a limit equal to S/n up to rounding is no cut
