@@ -27,6 +27,7 @@ from freegait_msgs.robot import CIRCUIT, STABLE_UP_MASKS, clockwise_neighbour
 
 ACTIONS = np.array(STABLE_UP_MASKS, dtype=np.int64)
 """The 18 valid actions as 6-bit up masks."""
+ACTION_INDEX = np.arange(len(ACTIONS))
 KEPT_SITUATIONS = 256
 """At most this many situations' active rules are kept between changes of the rule set
 (``RuleSet.situation_rules``)."""
@@ -224,7 +225,7 @@ def up_list(action: int) -> list[bool]:
 def confidence(i: np.ndarray, beta: float, eta: float) -> np.ndarray:
     """c = f(i): smoothstep from 0 at i = 0 to beta at i = eta, then beta (JAIR: sigmoid-like,
     non-decreasing, in [0, beta])."""
-    x = np.clip(np.asarray(i, dtype=np.float64) / eta, 0.0, 1.0)
+    x = np.minimum(np.maximum(np.asarray(i, dtype=np.float64) / eta, 0.0), 1.0)  # np.clip, faster
     return beta * x * x * (3.0 - 2.0 * x)
 
 
@@ -393,7 +394,7 @@ def supported(
     the best-supported candidate's. Where no rule singles out any candidate, every one is left."""
     free = 0b111111 & ~lifted_mask(situation) if params.descend else 0b111111
     rows, ok = rules.situation_rules(situation, free)
-    support = np.max(np.where(ok, rules.updates[rows], 0), axis=1, initial=0)
+    support = np.where(ok, rules.updates[rows], 0).max(axis=1, initial=0)
     best = support[candidates].max()
     return candidates & (support >= params.support * best) if best else candidates
 
@@ -408,16 +409,16 @@ def ranked(rules: RuleSet, situation: int, params: PartialRuleParams, depth: int
     # each action's rules by their blended error, the others out of reach: the first minimum
     # of a column is the most relevant rule, the oldest (lowest row) of those tied
     error = np.where(ok, rules.blended_error(params, rows), np.inf)
-    actions = np.arange(len(ACTIONS))
+    actions = ACTION_INDEX
     pessimism = params.pessimism if params.pessimism > 1 and consolidating(rules, params) else 0
     out = np.zeros((max(depth, pessimism), len(ACTIONS)), dtype=np.int64)
     for k in range(len(out)):  # each action's most relevant rule, then struck off for the next
-        first = np.argmin(error, axis=1)
+        first = error.argmin(axis=1)
         out[k] = np.where(np.isfinite(error[actions, first]), rows[first], 0)
         if k + 1 < len(out):
             error[actions, first] = np.inf
     if pessimism:
-        out[0] = out[np.argmin(rules.q[out[:pessimism]], axis=0), actions]
+        out[0] = out[rules.q[out[:pessimism]].argmin(axis=0), actions]
     return out[:depth]
 
 
@@ -459,7 +460,7 @@ def evaluate(
     if params.support and consolidating(rules, params):
         candidates = supported(rules, situation, params, candidates)
     guesses[~candidates] = -np.inf
-    best = np.flatnonzero(guesses == guesses.max())
+    best = (guesses == guesses.max()).nonzero()[0]
     if params.tie_break and len(best) > 1:  # lexsort: the last key is the primary one
         top = ranked(rules, situation, params, 3)
         action = int(np.lexsort([*(rules.q[row] for row in top[:0:-1]), guesses])[-1])
@@ -528,7 +529,7 @@ class PartialRuleLearner:
         situation, action, part = ready
         # target q* = part + discount v(s'), v(s') the best winner value in the new situation:
         # r + gamma v(s') by default (n_step, average_values: freegait_learner.returns)
-        target = part + self.returns.discount * float(np.max(self.values(next_situation)))
+        target = part + self.returns.discount * float(self.values(next_situation).max())
         self.target = target
         rows, ok = r.situation_rules(situation)
         rows = rows[ok[action]]
@@ -536,9 +537,9 @@ class PartialRuleLearner:
         # the prediction: the executed action's winner, the most relevant of these rows that can
         # win (with command_winners, not a rule with an empty command but the empty rule)
         can_win = (r.command_mask[rows] != 0) | (rows == 0) if p.command_winners else True
-        winner = np.argmax(np.where(can_win, 1.0 / (1.0 + eps), -np.inf))
+        winner = np.where(can_win, 1.0 / (1.0 + eps), -np.inf).argmax()
         prediction, miss_at = r.q[rows[winner]], 2.0 * eps[winner]
-        q_old = r.q[rows]
+        q_old, e_old, i_old = r.q[rows], r.e[rows], r.i[rows]
         error = np.abs(target - q_old)
         n = r.updates[rows]
         m = np.maximum(alpha, 1.0 / (n + 1.0))
@@ -547,10 +548,10 @@ class PartialRuleLearner:
         # the first update would set e = |q* - q| = 0 whenever the first target equals the
         # initial q (a robot that does not move: 0 = 0). e of the empty rule is the floor of
         # every interval, so that would end exploration for good.
-        r.e[rows] = r.e[rows] + np.maximum(alpha, 1.0 / (n + 2.0)) * (error - r.e[rows])
+        r.e[rows] = e_old + np.maximum(alpha, 1.0 / (n + 2.0)) * (error - e_old)
         inside = error <= 2.0 * eps
-        r.i[rows] = np.where(inside, r.i[rows] + 1, np.maximum(r.i[rows] - 1, 0))
-        r.updates[rows] += 1
+        r.i[rows] = np.where(inside, i_old + 1, np.maximum(i_old - 1, 0))
+        r.updates[rows] = n + 1
         self.updated_ids = r.ids[rows].tolist()
         if not settled and abs(target - prediction) > (miss_at if p.create_on_miss else r.e[0]):
             self._create(rows, error, target, rng)
