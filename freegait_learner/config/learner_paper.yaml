@@ -12,7 +12,7 @@
     gamma: 0.5
     # Rewards in a target before it bootstraps: q* = c (r + gamma r' + ... + gamma^n v), a slice learned n - 1 slices after it ran (our switch, freegait_learner.returns; 1: the paper's one-step target, the paper preset).
     n_step: 1
-    # The target scaled by c = 1 - gamma: values about a reward's size [m per slice] whatever gamma and n_step, and the bootstrapped value damped to (1 - gamma) gamma^n (our switch, freegait_learner.returns; off: discounted sums, the paper's and the paper preset's).
+    # The target scaled by c = 1 - gamma: values of a reward's order [m per slice], not its discounted sum (a constant reward r gives (1 - gamma^n) r / (1 - (1 - gamma) gamma^n), 0.29 r at gamma 0.9 and n_step 3), and the bootstrapped value damped to (1 - gamma) gamma^n (our switch, freegait_learner.returns; off: discounted sums, the paper's and the paper preset's).
     average_values: false
     # Slices learned after which the learner consolidates what it knows: it acts greedily (no exploration), creates no rules, and each rule's q and e average all its updates (no learning-rate floor alpha) (our switch, a quarter of the README's budget of 20000 slices; 0: never, the paper's and the paper preset's; docs/learner.md, "Online learning that stops paying").
     consolidate: 0

@@ -107,9 +107,11 @@ class PartialRuleParams:
     )
     average_values: bool = param(
         True,
-        "The target scaled by c = 1 - gamma: values about a reward's size [m per slice] whatever "
-        "gamma and n_step, and the bootstrapped value damped to (1 - gamma) gamma^n (our switch, "
-        "freegait_learner.returns; off: discounted sums, the paper's and the paper preset's).",
+        "The target scaled by c = 1 - gamma: values of a reward's order [m per slice], not its "
+        "discounted sum (a constant reward r gives (1 - gamma^n) r / (1 - (1 - gamma) gamma^n), "
+        "0.29 r at gamma 0.9 and n_step 3), and the bootstrapped value damped to (1 - gamma) "
+        "gamma^n (our switch, freegait_learner.returns; off: discounted sums, the paper's and the "
+        "paper preset's).",
     )
     consolidate: int = param(
         5000,

@@ -10,11 +10,12 @@ slices later, looks as good as the tripod's (docs/learner.md, "The gap to the tr
     q* = c (r_t + γ r_(t+1) + ... + γ^(n-1) r_(t+n-1) + γ^n v(s_(t+n))),
 
 with c = 1 when ``average`` is off (discounted sums, the paper's; n = 1 is its one-step target)
-and c = 1 - γ when it is on. Then values are about a reward's size (m per slice) whatever γ and
-n, so the errors, the redundancy threshold and the initial error keep their scale, and the
-bootstrapped value enters damped, with weight (1 - γ) γ^n (0.10 at γ 0.8, n 3): the target is
-mostly the rewards that followed the action, and little the value of a situation that aliases
-many postures.
+and c = 1 - γ when it is on. Then values are of a reward's order (m per slice), not of its
+discounted sum (r / (1 - γ), 10 r at γ 0.9): a constant reward r gives (1 - γ^n) r /
+(1 - (1 - γ) γ^n), 0.29 r at γ 0.9 and n 3, 0.54 r at γ 0.8, so the errors, the redundancy
+threshold and the initial error keep their scale; and the bootstrapped value enters damped, with
+weight (1 - γ) γ^n (0.10 at γ 0.8, n 3): the target is mostly the rewards that followed the
+action, and little the value of a situation that aliases many postures.
 
 Pure Python; a stream is any key (one robot of a fleet). A break in a stream (a held or lost
 slice, a new run, an episode's reset) drops its slices not learned yet: their rewards no longer
@@ -33,7 +34,7 @@ class Returns:
     Args:
         n: rewards in a target before it bootstraps (1: one-step).
         gamma: discount factor.
-        average: scale the target by 1 - gamma (values about a reward's size).
+        average: scale the target by 1 - gamma (values of a reward's order, not its sum).
     """
 
     def __init__(self, n: int, gamma: float, average: bool) -> None:
