@@ -128,6 +128,10 @@ def test_a_lockstep_fleet_of_four_loses_no_slice(graph, tmp_path):
     finally:
         launcher.send_signal(signal.SIGINT)
         out, _ = launcher.communicate(timeout=60)
+        print(out)  # the robots' logs and the learner's view, shown when the test fails
+        for s in learner.streams:
+            print(s.name, {k: getattr(s, k) for k in ("first", "next", "latest", "lost", "held")},
+                  "restart pending" if s.restart else "", learner.inputs.counts)  # fmt: skip
     assert launcher.returncode == 0, out
     # the robots are gone: the learner drains what they left, up to each one's last slice
     graph.spin_until(lambda: all(s.next == s.latest for s in learner.streams), timeout=60)
