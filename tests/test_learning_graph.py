@@ -238,6 +238,20 @@ def test_the_learner_passes_held_slices_with_empty_increments(graph):
     assert int(learner.learner.rules.updates[0]) == 0  # nothing learned
 
 
+def test_the_learner_knows_the_robots_slice_from_the_experience_when_its_states_come_late(graph):
+    # A learner that keeps up takes a slice's experience before the next slice's leg states
+    # (another topic) and passes those over; the experience carries them, so the robot's newest
+    # slice still moves (once it stood at the run's first and the robot looked stalled).
+    learner = graph.add(LearnerNode)
+    _, states, slices = a_robot(graph, learner)
+    states.publish(LegStates(slice=0, rear_margin=[0.01] * 6))
+    graph.spin_until(lambda: learner.next == 0)
+    for k in range(3):
+        slices.publish(experience(k))
+    graph.spin_until(lambda: learner.next == 3)
+    assert (learner.streams[0].latest, learner.streams[0].lag) == (3, 0)
+
+
 def test_slices_whose_experience_never_came_are_counted_as_lost(graph):
     # Slices 1 and 2 never reach the learner (dropped beyond the history of a robot that did not
     # wait for it): it learns 0 and 3, counts two lost, and its diagnostics say so (WARN).

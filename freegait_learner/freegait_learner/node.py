@@ -95,7 +95,7 @@ class Stream:
         prefix = f"/{self.name}/" if namespace else ""
         self.topic, self.states_topic = prefix + EXPERIENCE, prefix + LEG_STATES
         self.next: int | None = None  # the next slice to learn from
-        self.latest = -1  # the slice of the robot's newest leg states
+        self.latest = -1  # the robot's newest slice: its leg states, or the experience before
         self.first = 0  # the first slice of the run
         self.robot: set[bytes] = set()  # publishers of the leg states when the run started
         self.restart: LegStates | None = None  # slice 0 while the run's robot still publishes
@@ -109,8 +109,8 @@ class Stream:
 
     @property
     def lag(self) -> int:
-        """Slices the robot is ahead of the learner: its newest leg states' slice less the next
-        slice to learn from (0 for one robot in lockstep, whose gait waits for the rules)."""
+        """Slices the robot is ahead of the learner: its newest slice less the next slice to
+        learn from (0 for one robot in lockstep, whose gait waits for the rules)."""
         return max(self.latest - (self.next or 0), 0) if self.next is not None else 0
 
     def on_states(self, msg: LegStates) -> None:
@@ -179,10 +179,13 @@ class Stream:
 
     def take(self, msg: Experience) -> None:
         """Learn the slice; the slices between the last one learned and it never came (dropped
-        beyond the history: the learner fell that far behind) and are counted as lost."""
+        beyond the history: the learner fell that far behind) and are counted as lost. The
+        slice's experience carries the next slice's leg states: the robot has reached it, even
+        when its own leg states come after the experience (another topic) and are passed over."""
         if msg.slice > self.next:
             self.node.lose(self, msg.slice - self.next)
         self.next = msg.slice + 1
+        self.latest = max(self.latest, self.next)
         self.node.learn_from(self, msg)
 
     def every_second(self) -> bool:
