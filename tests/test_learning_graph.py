@@ -238,6 +238,31 @@ def test_the_learner_passes_held_slices_with_empty_increments(graph):
     assert int(learner.learner.rules.updates[0]) == 0  # nothing learned
 
 
+def test_the_learner_goes_on_when_a_waiting_robots_slice_0_comes_again_after_its_experience(
+    graph,
+):
+    # A lockstep robot that waited for its first command repeated slice 0's leg states; leg states
+    # and experience are two topics, so the repeat can come after slice 0 was learned. It is this
+    # run's slice 0 (the same start, its stamp), not a restart: the learner goes on (once it took
+    # it for a restart waiting for the old robot to go, and stopped learning for good).
+    learner = graph.add(LearnerNode)
+    _, states, slices = a_robot(graph, learner)
+    start = LegStates(slice=0, rear_margin=[0.01] * 6)
+    start.header.stamp.sec, start.header.stamp.nanosec = 5, 7
+    states.publish(start)
+    graph.spin_until(lambda: learner.next == 0)
+    first = experience(0)
+    first.state.header.stamp = start.header.stamp
+    slices.publish(first)
+    graph.spin_until(lambda: learner.next == 1)
+    states.publish(start)  # the repeat, then slice 1's states on the same topic, after it
+    states.publish(LegStates(slice=1, rear_margin=[0.01] * 6))
+    graph.spin_until(lambda: learner.streams[0].latest == 1)
+    slices.publish(experience(1))
+    graph.spin_until(lambda: learner.next == 2)
+    assert learner.streams[0].restart is None and learner.learned == 2
+
+
 def test_the_learner_knows_the_robots_slice_from_the_experience_when_its_states_come_late(graph):
     # A learner that keeps up takes a slice's experience before the next slice's leg states
     # (another topic) and passes those over; the experience carries them, so the robot's newest

@@ -84,6 +84,12 @@ class LearnerNodeConfig:
 DIAGNOSTIC_NAME = "freegait_learner: learner"
 
 
+def _stamp(states: LegStates) -> tuple[int, int]:
+    """When the slice of ``states`` started (its header stamp): a lockstep robot that repeats the
+    leg states of a slice it waits on repeats their stamp, a restarted one starts slice 0 anew."""
+    return states.header.stamp.sec, states.header.stamp.nanosec
+
+
 class Stream:
     """One robot's slices for learning: its experience, one whole slice a message (no join), the
     next slice to learn from, the robot's newest slice (its leg states: the learner's lag), and
@@ -99,6 +105,7 @@ class Stream:
         self.first = 0  # the first slice of the run
         self.robot: set[bytes] = set()  # publishers of the leg states when the run started
         self.restart: LegStates | None = None  # slice 0 while the run's robot still publishes
+        self.zero: tuple[int, int] | None = None  # the stamp of the run's slice 0 (its start)
         self.early: deque[Experience] = deque(maxlen=EXPERIENCE_QOS.depth)
         """The new run's slices while its restart waits."""
         self.next_last_second: int | None = None  # self.next a second ago
@@ -117,8 +124,10 @@ class Stream:
         """The robot's newest slice (leg states are latched with depth 1: the newest is always
         there, which gives the lag) and its runs: a run starts at the first leg states (the
         gait acts on them with the snapshot published then), and going back to slice 0 is the
-        robot's restart once the publishers of its run are gone; a slice far ahead is not the
-        robot's."""
+        robot's restart once the publishers of its run are gone, unless it is the run's own
+        slice 0 again (its stamp: a lockstep robot that waited for its first command repeated it,
+        and it can come after that slice's experience, on another topic); a slice far ahead is
+        not the robot's."""
         reason = checks.leg_states(msg)
         far = self.next is not None and msg.slice > self.known() + checks.SLICE_WINDOW
         if reason is None and far:
@@ -126,13 +135,15 @@ class Stream:
         if not self.node.inputs.accept(self.states_topic, reason):
             return
         if self.next is not None and msg.slice < self.next:  # back to 0: a new run?
-            if msg.slice != 0:
+            if msg.slice != 0 or _stamp(msg) == self.zero:
                 return  # a state of this run's again (a lockstep robot repeats one that waits)
             if not self.restarted():
                 self.restart = msg  # kept until this run's robot is gone (checked every second)
                 return
             self.new_run()
         self.latest = max(self.latest, msg.slice)
+        if msg.slice == 0:
+            self.zero = _stamp(msg)
         if self.next is None:
             self.start(msg.slice)
 
@@ -170,7 +181,7 @@ class Stream:
     def new_run(self) -> None:
         """The robot restarted: a new run, with the rules learned so far."""
         self.node.get_logger().info(f"{self.name}: slice went back to 0: new run, rules kept")
-        self.next, self.restart, self.latest = None, None, -1
+        self.next, self.restart, self.latest, self.zero = None, None, -1, None
 
     def start(self, slice_: int) -> None:
         """A run starts at ``slice_``: learning starts here."""
@@ -184,6 +195,8 @@ class Stream:
         when its own leg states come after the experience (another topic) and are passed over."""
         if msg.slice > self.next:
             self.node.lose(self, msg.slice - self.next)
+        if msg.slice == 0:
+            self.zero = _stamp(msg.state)
         self.next = msg.slice + 1
         self.latest = max(self.latest, self.next)
         self.node.learn_from(self, msg)
@@ -195,7 +208,7 @@ class Stream:
             restart, early = self.restart, self.early
             self.new_run()
             self.early = deque(maxlen=EXPERIENCE_QOS.depth)
-            self.latest = restart.slice
+            self.latest, self.zero = restart.slice, _stamp(restart)
             self.start(restart.slice)
             for msg in early:
                 if msg.slice >= self.next:
