@@ -24,6 +24,7 @@ from freegait_msgs.contract import (
     REWARD,
     RULES,
     RULES_QOS,
+    RULES_SNAPSHOT,
     STREAM_QOS,
 )
 from freegait_msgs.msg import Experience, LegStates, Reward, RuleSet
@@ -69,6 +70,27 @@ def test_the_learner_keeps_each_robots_slices_apart(graph):
     assert int(learner.learner.rules.updates[0]) == 5 - wait
     graph.spin_until(lambda: len(increments) >= 10)
     assert [m.slice for m in increments[-10:]] == list(range(1, 11))  # one label sequence
+
+
+def test_a_fleet_learner_that_came_late_tells_the_gaits_it_has_taken_nothing_yet(graph):
+    # The learner first sees robot1 at slice 60 (it came late): the run's earlier slices may
+    # still come from the experience's history, so until it takes one it tells robot1's gait it
+    # has taken nothing (0), not 60, and the gait's max_lead counts from there (once a robot ran
+    # max_lead slices past 60 and the learner was then that much further behind).
+    learner = graph.add(LearnerNode, parameter_overrides=[Parameter("robots", value="robot1")])
+    robot = graph.add(Node, node_name="fake", namespace="/robot1")
+    pub = robot.create_publisher(Experience, EXPERIENCE, EXPERIENCE_QOS)
+    states = robot.create_publisher(LegStates, LEG_STATES, LATCHED_QOS)
+    rules: list[RuleSet] = []
+    robot.create_subscription(RuleSet, "/" + RULES, rules.append, RULES_QOS)
+    robot.create_subscription(RuleSet, "/" + RULES_SNAPSHOT, rules.append, LATCHED_QOS)
+    graph.spin_until(lambda: pub.get_subscription_count() and states.get_subscription_count())
+    graph.spin_until(lambda: robot.count_publishers("/" + RULES) > 0)
+    states.publish(LegStates(slice=60, rear_margin=[0.01] * 6))
+    graph.spin_until(lambda: learner.streams[0].next == 60 and rules)
+    assert list(rules[-1].robots_next) == [0]
+    pub.publish(experience(0))  # the history's first slice
+    graph.spin_until(lambda: learner.streams[0].next == 1 and rules[-1].robots_next[0] == 1)
 
 
 def test_a_learner_that_falls_behind_beyond_the_history_counts_what_it_lost(graph):

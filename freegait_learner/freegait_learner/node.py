@@ -115,6 +115,13 @@ class Stream:
         node.create_subscription(LegStates, self.states_topic, self.on_states, TAKE_ALL_QOS)
 
     @property
+    def taken(self) -> int:
+        """The next slice to learn from once the learner has taken a slice of the run, else 0: a
+        run that started at the robot's leg states (a learner that came late) may still get its
+        earlier slices from the experience's history, so it has taken nothing before ``next``."""
+        return self.next if self.next is not None and self.next > self.first else 0
+
+    @property
     def lag(self) -> int:
         """Slices the robot is ahead of the learner: its newest slice less the next slice to
         learn from (0 for one robot in lockstep, whose gait waits for the rules)."""
@@ -401,11 +408,12 @@ class LearnerNode(Node):
 
     def progress(self) -> dict[str, int]:
         """Several robots: each one's next slice to learn from, what its gait's ``max_lead``
-        counts from (0 before its run has started here: the gait waits after max_lead slices
-        until the learner takes its slices); one robot: nothing (its rules' label is its slice)."""
+        counts from (0 until the learner has taken a slice of its run: the gait waits after
+        max_lead slices until the learner takes its slices); one robot: nothing (its rules'
+        label is its slice)."""
         if not self.fleet:
             return {}
-        return {s.name: s.next or 0 for s in self.streams}
+        return {s.name: s.taken for s in self.streams}
 
 
 def main(args: list[str] | None = None) -> int:

@@ -43,4 +43,5 @@ float64 support           # once consolidating, an action is a candidate only if
 # slices, so that a gait acting with the latest rules waits when its robot runs too far ahead of
 # it (the gait's max_lead) instead of the learner losing slices. Empty with one robot (`slice`).
 string[] robots           # the robots' namespaces (without slashes), as the learner names them
-uint64[] robots_next      # each robot's next slice to learn from (its slices before it are taken)
+uint64[] robots_next      # each robot's next slice to learn from (its slices before it are taken;
+                          # 0 until the learner has taken a slice of the robot's run)
