@@ -28,6 +28,7 @@ from freegait_msgs.robot import CIRCUIT, STABLE_UP_MASKS, clockwise_neighbour
 ACTIONS = np.array(STABLE_UP_MASKS, dtype=np.int64)
 """The 18 valid actions as 6-bit up masks."""
 ACTION_INDEX = np.arange(len(ACTIONS))
+"""Each action's index into ``ACTIONS`` (an action's row in ``RuleSet.situation_rules``)."""
 KEPT_SITUATIONS = 256
 """At most this many situations' active rules are kept between changes of the rule set
 (``RuleSet.situation_rules``)."""
@@ -227,7 +228,8 @@ def up_list(action: int) -> list[bool]:
 def confidence(i: np.ndarray, beta: float, eta: float) -> np.ndarray:
     """c = f(i): smoothstep from 0 at i = 0 to beta at i = eta, then beta (JAIR: sigmoid-like,
     non-decreasing, in [0, beta])."""
-    x = np.minimum(np.maximum(np.asarray(i, dtype=np.float64) / eta, 0.0), 1.0)  # np.clip, faster
+    # np.clip's Python wrapper costs more than its arithmetic on these arrays: the same bounds
+    x = np.minimum(np.maximum(np.asarray(i, dtype=np.float64) / eta, 0.0), 1.0)
     return beta * x * x * (3.0 - 2.0 * x)
 
 
