@@ -14,8 +14,10 @@ with an action when ``action & command_mask == command_values``.
 
 from __future__ import annotations
 
+import math
 from collections.abc import Hashable, Sequence
 from dataclasses import dataclass, field
+from functools import cache
 
 import numpy as np
 
@@ -233,6 +235,30 @@ def confidence(i: np.ndarray, beta: float, eta: float) -> np.ndarray:
     return beta * x * x * (3.0 - 2.0 * x)
 
 
+CONFIDENCE_TABLE = 4096
+"""At most this many confidences of integer indexes are looked up, not computed
+(``confidences``)."""
+
+
+@cache
+def _confidence_table(beta: float, eta: float) -> np.ndarray:
+    """``confidence`` of 0, 1, ... up to the first index at or above eta (where it is beta) or to
+    ``CONFIDENCE_TABLE`` - 1; read-only."""
+    table = confidence(np.arange(min(CONFIDENCE_TABLE, math.ceil(eta) + 1)), beta, eta)
+    table.flags.writeable = False
+    return table
+
+
+def confidences(i: np.ndarray, beta: float, eta: float) -> np.ndarray:
+    """``confidence`` of integer indexes >= 0, bit for bit, looked up in a table (a third of the
+    cost of the formula's seven array passes, asked three times a slice): an index beyond eta
+    looks up eta's, beta. An eta beyond the table is computed."""
+    table = _confidence_table(beta, eta)
+    if len(table) - 1 < eta:
+        return confidence(i, beta, eta)
+    return table[np.minimum(i, len(table) - 1)]
+
+
 @dataclass
 class RuleSet:
     """Rules as parallel arrays (row 0 is the empty rule; rows ``< n_initial`` are initial)."""
@@ -304,6 +330,18 @@ class RuleSet:
             kept[which] = (rows[keep], np.ascontiguousarray(ok[:, keep]))
         return kept[which]
 
+    def situation_commands(self, situation: int, which: str | int = "active") -> Commands:
+        """The rules of ``situation_rules(situation, which)`` grouped by command, which alone
+        decides a rule's accordance (about 110 commands among 1100 rules active at the cap); kept
+        as long as those."""
+        rows, _ = self.situation_rules(situation, which)
+        kept = self._situations[situation]
+        if ("commands", which) not in kept:
+            kept["commands", which] = Commands.of(
+                rows, self.command_mask[rows], self.command_values[rows]
+            )
+        return kept["commands", which]
+
     def accordance(self, rows: np.ndarray, actions: np.ndarray = ACTIONS) -> np.ndarray:
         """shape (len(rows), len(actions)): the command of the rule at ``rows[k]`` is part of
         action a (up masks)."""
@@ -316,7 +354,7 @@ class RuleSet:
         """epsilon = e c + e_empty (1 - c), shape (N,); of the rules at ``rows`` only, given
         them."""
         e, i = (self.e, self.i) if rows is None else (self.e[rows], self.i[rows])
-        c = confidence(i, params.beta, params.eta)
+        c = confidences(i, params.beta, params.eta)
         return e * c + self.e[0] * (1.0 - c)
 
     def find(self, vm: int, vv: int, cm: int, cv: int) -> bool:
@@ -356,6 +394,36 @@ class RuleSet:
 
 
 @dataclass(frozen=True)
+class Commands:
+    """Rules grouped by command, each command's in ascending rows: what is least or most among
+    the rules in accordance with each action is taken over each command's rules
+    (``np.minimum.reduceat``), then over each action's commands, not over 18 x the rules.
+
+    Attributes:
+        rows: shape (R,), the rules' rows, command by command.
+        starts: shape (C,), where each command's rules start in ``rows``.
+        command: shape (R,), each rule's command (an index into ``starts``).
+        accords: shape (18, C), the command is part of the action.
+    """
+
+    rows: np.ndarray
+    starts: np.ndarray
+    command: np.ndarray
+    accords: np.ndarray
+
+    @classmethod
+    def of(cls, rows: np.ndarray, mask: np.ndarray, values: np.ndarray) -> Commands:
+        """Group ``rows`` (ascending) by their command (``mask``, ``values``)."""
+        _, command = np.unique(mask << 6 | values, return_inverse=True)
+        order = np.argsort(command, kind="stable")
+        command = command[order]
+        starts = np.flatnonzero(np.diff(command, prepend=-1))
+        first = order[starts]
+        accords = (ACTIONS[:, None] & mask[first]) == values[first]
+        return cls(rows=rows[order], starts=starts, command=command, accords=accords)
+
+
+@dataclass(frozen=True)
 class Evaluation:
     """What ``evaluate`` saw in one situation.
 
@@ -374,8 +442,8 @@ def valid(situation: int, params: PartialRuleParams) -> np.ndarray:
     """shape (18,): the actions of ``situation``: with ``descend``, those that keep no lifted leg
     up (every lifted leg descends)."""
     if not params.descend:
-        return np.ones(len(ACTIONS), dtype=bool)
-    return (ACTIONS & lifted_mask(situation)) == 0
+        return ALL_VALID
+    return DESCENDING[situation & 0xFFF]
 
 
 def lifted_mask(situation: int) -> int:
@@ -386,6 +454,11 @@ def lifted_mask(situation: int) -> int:
 LIFTED = [sum(1 << leg for leg in range(6) if s >> (2 * leg) & 1) for s in range(1 << 12)]
 """``lifted_mask`` of each of the paper's 4096 situations (the lifted bits, the even ones of the
 first 12, are the same in every feature set)."""
+DESCENDING = (ACTIONS[None, :] & np.array(LIFTED)[:, None]) == 0
+"""shape (4096, 18): ``valid`` with ``descend`` in each of the paper's situations (read-only)."""
+ALL_VALID = np.ones(len(ACTIONS), dtype=bool)
+"""``valid`` without ``descend`` (read-only)."""
+DESCENDING.flags.writeable = ALL_VALID.flags.writeable = False
 
 
 def supported(
@@ -397,8 +470,9 @@ def supported(
     the legs on the ground); an action is left when that is at least ``params.support`` times
     the best-supported candidate's. Where no rule singles out any candidate, every one is left."""
     free = 0b111111 & ~lifted_mask(situation) if params.descend else 0b111111
-    rows, ok = rules.situation_rules(situation, free)
-    support = np.where(ok, rules.updates[rows], 0).max(axis=1, initial=0)
+    g = rules.situation_commands(situation, free)
+    most = np.maximum.reduceat(rules.updates[g.rows], g.starts)  # each command's most updates
+    support = np.where(g.accords, most, 0).max(axis=1, initial=0)
     best = support[candidates].max()
     return candidates & (support >= params.support * best) if best else candidates
 
@@ -428,8 +502,20 @@ def ranked(rules: RuleSet, situation: int, params: PartialRuleParams, depth: int
 
 def winners(rules: RuleSet, situation: int, params: PartialRuleParams) -> np.ndarray:
     """shape (18,): the most relevant active rule in accordance with each action (ties: the
-    lowest row, i.e. the oldest rule). The empty rule is always a candidate."""
-    return ranked(rules, situation, params, 1)[0]
+    lowest row, i.e. the oldest rule). The empty rule is always a candidate. ``ranked``'s first
+    row, found command by command (``Commands``): every slice asks it twice."""
+    if params.pessimism > 1 and consolidating(rules, params):
+        return ranked(rules, situation, params, 1)[0]
+    g = rules.situation_commands(situation, "winners" if params.command_winners else "active")
+    error = rules.blended_error(params, g.rows)
+    least = np.minimum.reduceat(error, g.starts)  # each command's least blended error
+    reach = np.flatnonzero(error == least[g.command])
+    oldest = g.rows[reach[np.searchsorted(reach, g.starts)]]  # each command's first rule at it
+    by_action = np.where(g.accords, least, np.inf)
+    best = by_action.min(axis=1)
+    # commands tied at an action's least error: the oldest of their rules at it
+    row = np.where(by_action == best[:, None], oldest, len(rules)).min(axis=1)
+    return np.where(np.isfinite(best), row, 0)
 
 
 def consolidating(rules: RuleSet, params: PartialRuleParams) -> bool:

@@ -7,12 +7,14 @@ import pytest
 from freegait_learner import rulefile
 from freegait_learner.partial_rules import (
     ACTIONS,
+    CONFIDENCE_TABLE,
     FEATURES,
     PRESETS,
     PartialRuleLearner,
     PartialRuleParams,
     RuleSet,
     confidence,
+    confidences,
     describe,
     evaluate,
     features,
@@ -331,11 +333,13 @@ def test_tied_guesses_go_to_the_action_the_next_rules_prefer():
     assert ACTIONS[evaluate(rules, 0, plain, None, explore=False).action] == 0b1
 
 
-def test_ranked_lists_each_actions_most_relevant_rules_in_order():
+@pytest.mark.parametrize("command_winners", [True, False])
+def test_ranked_lists_each_actions_most_relevant_rules_in_order(command_winners):
     # Against the definition, rule by rule: for each action, the active rules in accordance with
     # it, sorted by blended error (ties: the lower row), the first ``depth`` of them, the empty
-    # rule where there are fewer; on the rules of a learning run, in the situations it met.
-    params = PartialRuleParams(mu=150)
+    # rule where there are fewer; on the rules of a learning run, in the situations it met. The
+    # first are the winners, which ``winners`` finds command by command.
+    params = PartialRuleParams(mu=150, command_winners=command_winners)
     learner = PartialRuleLearner(params)
     met = [stepped._last[0] for stepped in walk(learner, 600)]  # each slice's situation
     r = learner.rules
@@ -346,11 +350,20 @@ def test_ranked_lists_each_actions_most_relevant_rules_in_order():
             rows = [
                 row for row in range(len(r))
                 if r.active(s)[row] and (action & r.command_mask[row]) == r.command_values[row]
-                and (r.command_mask[row] != 0 or row == 0)
+                and (r.command_mask[row] != 0 or row == 0 or not command_winners)
             ]  # fmt: skip
             expected = sorted(rows, key=lambda row: (eps[row], row))[:4]
             assert list(top[:, a]) == expected + [0] * (4 - len(expected))
+        assert list(winners(r, s, params)) == list(top[0])
     assert len(r) > 100
+
+
+def test_the_confidence_looked_up_is_the_formulas_bit_for_bit():
+    i = np.concatenate([np.arange(5000), [10**6, 2**31 - 1]])
+    for eta in (7.0, 50.0, 0.3, CONFIDENCE_TABLE - 1.0, CONFIDENCE_TABLE - 0.5, 1e300):
+        looked_up = confidences(i, 0.8, eta)
+        assert looked_up.tobytes() == confidence(i, 0.8, eta).tobytes()
+    assert confidences(i, 0.8, 50.0)[-1] == 0.8
 
 
 def test_pessimism_lets_a_less_relevant_rule_overrule_the_winner_once_consolidating():
