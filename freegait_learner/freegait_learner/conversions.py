@@ -4,6 +4,7 @@ keeps up to date from those messages. No rclpy."""
 from __future__ import annotations
 
 import array
+from collections.abc import Sequence
 
 import numpy as np
 from builtin_interfaces.msg import Time
@@ -25,7 +26,7 @@ def rule_set_msg(
     params: PartialRuleParams,
     slice_: int,
     stamp: Time,
-    changed_ids: list[int] | None = None,
+    changed_ids: Sequence[int] | np.ndarray | None = None,
     removed_ids: list[int] | None = None,
     robots: dict[str, int] | None = None,
 ) -> RuleSetMsg:

@@ -346,7 +346,7 @@ class LearnerNode(Node):
         if self.config.snapshot_every and label % self.config.snapshot_every == 0:
             self.publish_snapshot(stream, label)
 
-    def learn_slice(self, stream: Stream, msg: Experience) -> tuple[list[int], list[int]]:
+    def learn_slice(self, stream: Stream, msg: Experience) -> tuple[np.ndarray, list[int]]:
         """Update the rules from one executed slice of the robot; return the ids changed
         (updated or created) and removed."""
         lr, state, following = self.learner, msg.state, msg.next_state
@@ -362,7 +362,7 @@ class LearnerNode(Node):
             self.rng,
             stream.name,
         )
-        return lr.updated_ids + lr.created_ids, lr.removed_ids
+        return lr.changed_ids, lr.removed_ids
 
     def save(self) -> None:
         rulefile.save(self.learner.rules, self.config.rules_file, self.params)

@@ -575,9 +575,16 @@ class PartialRuleLearner:
         self._last: tuple[int, int] | None = None  # (situation, action index)
         self.returns = Returns(self.params.n_step, self.params.gamma, self.params.average_values)
         self.target: float | None = None  # q* of the last update
+        # the rules the last learn() created, removed and updated, by id (the updated ones, most
+        # of the active rules, as an array: a list of them cost a twentieth of a slice)
         self.created_ids: list[int] = []
         self.removed_ids: list[int] = []
-        self.updated_ids: list[int] = []
+        self.updated_ids = np.zeros(0, dtype=np.int64)
+
+    @property
+    def changed_ids(self) -> np.ndarray:
+        """The ids of the rules the last ``learn`` updated or created: what an increment carries."""
+        return np.concatenate([self.updated_ids, np.array(self.created_ids, dtype=np.int64)])
 
     def act(self, situation: int, rng: np.random.Generator) -> int:
         """Choose the action (index into ``ACTIONS``) for ``situation``; remember it for learn."""
@@ -609,7 +616,8 @@ class PartialRuleLearner:
         if self._last is None:
             raise RuntimeError("learn() before act() or observe()")
         p, r = self.params, self.rules
-        self.created_ids, self.removed_ids, self.updated_ids = [], [], []
+        self.created_ids, self.removed_ids = [], []
+        self.updated_ids = np.zeros(0, dtype=np.int64)
         settled = consolidating(r, p)
         alpha = 0.0 if settled else p.alpha
         ready = self.returns.push(*self._last, reward, stream)
@@ -642,7 +650,7 @@ class PartialRuleLearner:
         inside = error <= 2.0 * eps
         r.i[rows] = np.where(inside, i_old + 1, np.maximum(i_old - 1, 0))
         r.updates[rows] = n + 1
-        self.updated_ids = r.ids[rows].tolist()
+        self.updated_ids = r.ids[rows]
         if not settled and abs(target - prediction) > (miss_at if p.create_on_miss else r.e[0]):
             self._create(rows, error, target, rng)
         if len(r) > p.mu:

@@ -80,12 +80,12 @@ def test_an_n_step_target_by_hand():
     rng = np.random.default_rng(0)
     learner.observe(situation=0b1, action=action)
     learner.learn(reward=0.05, next_situation=0b1, rng=rng)
-    assert learner.target is None and learner.updated_ids == []  # waits for slice 1's reward
+    assert learner.target is None and learner.updated_ids.size == 0  # waits for slice 1's reward
     assert learner.rules.updates.tolist() == [0, 10, 3]
     learner.observe(situation=0b1, action=0)  # nothing up: R2 (leg 2 up) not in accordance
     learner.learn(reward=0.03, next_situation=0, rng=rng)
     assert learner.target == pytest.approx(0.5 * (0.05 + 0.5 * 0.03 + 0.25 * 0.02))
-    assert learner.updated_ids == [0, 1, 2]  # slice 0's rules, R2 among them
+    assert learner.updated_ids.tolist() == [0, 1, 2]  # slice 0's rules, R2 among them
     assert learner.rules.q[0] == pytest.approx(learner.target)  # R0's first update: rate 1
 
 
@@ -550,7 +550,7 @@ def test_rule_mirror_follows_increments_with_creations_and_removals():
     )
     removed = 0
     for k, lr in enumerate(walk(learner, 300), start=1):
-        changed = lr.updated_ids + lr.created_ids
+        changed = lr.changed_ids
         removed += len(lr.removed_ids)
         assert mirror.apply(rule_set_msg(lr.rules, params, k, at(k), changed, lr.removed_ids))
     assert removed > 50
@@ -576,7 +576,7 @@ def test_rule_mirror_keeps_increments_that_come_before_their_snapshot():
     learner = PartialRuleLearner(params)
     snapshot = rule_set_msg(learner.rules, params, 0, at(0))
     increments = [
-        rule_set_msg(lr.rules, params, k, at(k), lr.updated_ids + lr.created_ids, lr.removed_ids)
+        rule_set_msg(lr.rules, params, k, at(k), lr.changed_ids, lr.removed_ids)
         for k, lr in enumerate(walk(learner, 80), start=1)
     ]
     mirror = RuleMirror()
