@@ -330,18 +330,6 @@ class RuleSet:
             kept[which] = (rows[keep], np.ascontiguousarray(ok[:, keep]))
         return kept[which]
 
-    def situation_commands(self, situation: int, which: str | int = "active") -> Commands:
-        """The rules of ``situation_rules(situation, which)`` grouped by command, which alone
-        decides a rule's accordance (about 110 commands among 1100 rules active at the cap); kept
-        as long as those."""
-        rows, _ = self.situation_rules(situation, which)
-        kept = self._situations[situation]
-        if ("commands", which) not in kept:
-            kept["commands", which] = Commands.of(
-                rows, self.command_mask[rows], self.command_values[rows]
-            )
-        return kept["commands", which]
-
     def accordance(self, rows: np.ndarray, actions: np.ndarray = ACTIONS) -> np.ndarray:
         """shape (len(rows), len(actions)): the command of the rule at ``rows[k]`` is part of
         action a (up masks)."""
@@ -394,36 +382,6 @@ class RuleSet:
 
 
 @dataclass(frozen=True)
-class Commands:
-    """Rules grouped by command, each command's in ascending rows: what is least or most among
-    the rules in accordance with each action is taken over each command's rules
-    (``np.minimum.reduceat``), then over each action's commands, not over 18 x the rules.
-
-    Attributes:
-        rows: shape (R,), the rules' rows, command by command.
-        starts: shape (C,), where each command's rules start in ``rows``.
-        command: shape (R,), each rule's command (an index into ``starts``).
-        accords: shape (18, C), the command is part of the action.
-    """
-
-    rows: np.ndarray
-    starts: np.ndarray
-    command: np.ndarray
-    accords: np.ndarray
-
-    @classmethod
-    def of(cls, rows: np.ndarray, mask: np.ndarray, values: np.ndarray) -> Commands:
-        """Group ``rows`` (ascending) by their command (``mask``, ``values``)."""
-        _, command = np.unique(mask << 6 | values, return_inverse=True)
-        order = np.argsort(command, kind="stable")
-        command = command[order]
-        starts = np.flatnonzero(np.diff(command, prepend=-1))
-        first = order[starts]
-        accords = (ACTIONS[:, None] & mask[first]) == values[first]
-        return cls(rows=rows[order], starts=starts, command=command, accords=accords)
-
-
-@dataclass(frozen=True)
 class Evaluation:
     """What ``evaluate`` saw in one situation.
 
@@ -470,9 +428,8 @@ def supported(
     the legs on the ground); an action is left when that is at least ``params.support`` times
     the best-supported candidate's. Where no rule singles out any candidate, every one is left."""
     free = 0b111111 & ~lifted_mask(situation) if params.descend else 0b111111
-    g = rules.situation_commands(situation, free)
-    most = np.maximum.reduceat(rules.updates[g.rows], g.starts)  # each command's most updates
-    support = np.where(g.accords, most, 0).max(axis=1, initial=0)
+    rows, ok = rules.situation_rules(situation, free)
+    support = np.where(ok, rules.updates[rows], 0).max(axis=1, initial=0)
     best = support[candidates].max()
     return candidates & (support >= params.support * best) if best else candidates
 
@@ -502,20 +459,8 @@ def ranked(rules: RuleSet, situation: int, params: PartialRuleParams, depth: int
 
 def winners(rules: RuleSet, situation: int, params: PartialRuleParams) -> np.ndarray:
     """shape (18,): the most relevant active rule in accordance with each action (ties: the
-    lowest row, i.e. the oldest rule). The empty rule is always a candidate. ``ranked``'s first
-    row, found command by command (``Commands``): every slice asks it twice."""
-    if params.pessimism > 1 and consolidating(rules, params):
-        return ranked(rules, situation, params, 1)[0]
-    g = rules.situation_commands(situation, "winners" if params.command_winners else "active")
-    error = rules.blended_error(params, g.rows)
-    least = np.minimum.reduceat(error, g.starts)  # each command's least blended error
-    reach = np.flatnonzero(error == least[g.command])
-    oldest = g.rows[reach[np.searchsorted(reach, g.starts)]]  # each command's first rule at it
-    by_action = np.where(g.accords, least, np.inf)
-    best = by_action.min(axis=1)
-    # commands tied at an action's least error: the oldest of their rules at it
-    row = np.where(by_action == best[:, None], oldest, len(rules)).min(axis=1)
-    return np.where(np.isfinite(best), row, 0)
+    lowest row, i.e. the oldest rule). The empty rule is always a candidate."""
+    return ranked(rules, situation, params, 1)[0]
 
 
 def consolidating(rules: RuleSet, params: PartialRuleParams) -> bool:

@@ -337,8 +337,7 @@ def test_tied_guesses_go_to_the_action_the_next_rules_prefer():
 def test_ranked_lists_each_actions_most_relevant_rules_in_order(command_winners):
     # Against the definition, rule by rule: for each action, the active rules in accordance with
     # it, sorted by blended error (ties: the lower row), the first ``depth`` of them, the empty
-    # rule where there are fewer; on the rules of a learning run, in the situations it met. The
-    # first are the winners, which ``winners`` finds command by command.
+    # rule where there are fewer; on the rules of a learning run, in the situations it met.
     params = PartialRuleParams(mu=150, command_winners=command_winners)
     learner = PartialRuleLearner(params)
     met = [stepped._last[0] for stepped in walk(learner, 600)]  # each slice's situation
@@ -354,7 +353,6 @@ def test_ranked_lists_each_actions_most_relevant_rules_in_order(command_winners)
             ]  # fmt: skip
             expected = sorted(rows, key=lambda row: (eps[row], row))[:4]
             assert list(top[:, a]) == expected + [0] * (4 - len(expected))
-        assert list(winners(r, s, params)) == list(top[0])
     assert len(r) > 100
 
 
