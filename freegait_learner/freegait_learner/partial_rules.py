@@ -318,23 +318,20 @@ class RuleSet:
         if kept is None:
             if len(self._situations) >= KEPT_SITUATIONS:
                 self._situations.clear()
-            rows = np.flatnonzero(self.active(situation))
-            ok = np.ascontiguousarray(self.accordance(rows).T)
-            kept = self._situations[situation] = {"active": (rows, ok)}
+            kept = self._situations[situation] = {"rows": np.flatnonzero(self.active(situation))}
         if which not in kept:
-            rows, ok = kept["active"]
+            rows = kept["rows"]
             if which == "winners":
-                keep = (self.command_mask[rows] != 0) | (rows == 0)
-            else:
-                keep = (self.command_mask[rows] & which) == which
-            kept[which] = (rows[keep], np.ascontiguousarray(ok[:, keep]))
+                rows = rows[(self.command_mask[rows] != 0) | (rows == 0)]
+            elif which != "active":
+                rows = rows[(self.command_mask[rows] & which) == which]
+            kept[which] = (rows, self.accordance(rows))
         return kept[which]
 
     def accordance(self, rows: np.ndarray, actions: np.ndarray = ACTIONS) -> np.ndarray:
-        """shape (len(rows), len(actions)): the command of the rule at ``rows[k]`` is part of
+        """shape (len(actions), len(rows)): the command of the rule at ``rows[k]`` is part of
         action a (up masks)."""
-        mask, values = self.command_mask[rows, None], self.command_values[rows, None]
-        return (actions[None, :] & mask) == values
+        return (actions[:, None] & self.command_mask[rows]) == self.command_values[rows]
 
     def blended_error(
         self, params: PartialRuleParams, rows: np.ndarray | None = None
