@@ -236,15 +236,15 @@ def confidence(i: np.ndarray, beta: float, eta: float) -> np.ndarray:
 
 
 CONFIDENCE_TABLE = 4096
-"""At most this many confidences of integer indexes are looked up, not computed
+"""The largest eta whose confidences of integer indexes are looked up, not computed
 (``confidences``)."""
 
 
 @cache
 def _confidence_table(beta: float, eta: float) -> np.ndarray:
-    """``confidence`` of 0, 1, ... up to the first index at or above eta (where it is beta) or to
-    ``CONFIDENCE_TABLE`` - 1; read-only."""
-    table = confidence(np.arange(min(CONFIDENCE_TABLE, math.ceil(eta) + 1)), beta, eta)
+    """``confidence`` of 0, 1, ... up to the first index at or above eta, where it is beta;
+    read-only."""
+    table = confidence(np.arange(math.ceil(eta) + 1), beta, eta)
     table.flags.writeable = False
     return table
 
@@ -252,10 +252,10 @@ def _confidence_table(beta: float, eta: float) -> np.ndarray:
 def confidences(i: np.ndarray, beta: float, eta: float) -> np.ndarray:
     """``confidence`` of integer indexes >= 0, bit for bit, looked up in a table (a third of the
     cost of the formula's seven array passes, asked three times a slice): an index beyond eta
-    looks up eta's, beta. An eta beyond the table is computed."""
-    table = _confidence_table(beta, eta)
-    if len(table) - 1 < eta:
+    looks up eta's, beta. An eta outside (0, ``CONFIDENCE_TABLE``] is computed."""
+    if not 0.0 < eta <= CONFIDENCE_TABLE:
         return confidence(i, beta, eta)
+    table = _confidence_table(beta, eta)
     return table[np.minimum(i, len(table) - 1)]
 
 

@@ -358,7 +358,7 @@ def test_ranked_lists_each_actions_most_relevant_rules_in_order(command_winners)
 
 def test_the_confidence_looked_up_is_the_formulas_bit_for_bit():
     i = np.concatenate([np.arange(5000), [10**6, 2**31 - 1]])
-    for eta in (7.0, 50.0, 0.3, CONFIDENCE_TABLE - 1.0, CONFIDENCE_TABLE - 0.5, 1e300):
+    for eta in (7.0, 50.0, 0.3, CONFIDENCE_TABLE - 0.5, CONFIDENCE_TABLE, 5000.0, -1.0, np.inf):
         looked_up = confidences(i, 0.8, eta)
         assert looked_up.tobytes() == confidence(i, 0.8, eta).tobytes()
     assert confidences(i, 0.8, 50.0)[-1] == 0.8
