@@ -35,8 +35,8 @@ class Workspaces:
         self.basis = np.stack([t, u], axis=1)  # (6, 2, 2): rows t and u of each leg
         # N p: the offset in units of the semi-axes, so the workspace is |N p| <= 1
         self._normalise = self.basis / self.semi_axes[None, :, None]
-        self._rows = [self._normalise[:, i, j].copy() for i in (0, 1) for j in (0, 1)]
-        """The four entries of N over the legs, shape (6,) each, for ``exit_distance``."""
+        self._entries = [tuple(n) for n in self._normalise.reshape(6, 4).tolist()]
+        """Each leg's N as plain floats (n00, n01, n10, n11), for ``exits``."""
         self.extent = float(self.semi_axes.max())
         """Half side of a square around each nominal point that holds its workspace [m]."""
 
@@ -53,19 +53,27 @@ class Workspaces:
 
     def exit_distance(self, p: np.ndarray, w: np.ndarray) -> np.ndarray:
         """How far each foot can travel from ``p`` along the unit direction ``w`` (both shape
-        (6, 2)) before it leaves its workspace [m], >= 0.
+        (6, 2)) before it leaves its workspace [m], >= 0 (``exits`` on arrays)."""
+        return np.array(self.exits(p.tolist(), w.tolist()))
+
+    def exits(self, p: list, w: list) -> list[float]:
+        """``exit_distance`` in plain floats: ``p``, ``w`` six (x, y) each, one float a leg.
 
         With P = N p and W = N w, the boundary is |P + l W| = 1: the larger root
         l = (-P.W + sqrt((P.W)^2 - W.W (P.P - 1))) / W.W. A foot outside (no crossing ahead of
-        it) has 0. (Written out per component: this runs several times a slice.)
+        it) has 0 (as with ``np.maximum``: a zero of either sign is +0.0, a NaN stays NaN).
+        In plain floats because it runs twice a slice and on six legs numpy's calls cost more
+        than the arithmetic: the same IEEE operations in the same order, so the same bits.
         """
-        n00, n01, n10, n11 = self._rows
-        p0, p1, w0, w1 = p[:, 0], p[:, 1], w[:, 0], w[:, 1]
-        pt, pu = n00 * p0 + n01 * p1, n10 * p0 + n11 * p1
-        wt, wu = n00 * w0 + n01 * w1, n10 * w0 + n11 * w1
-        pw, ww = pt * wt + pu * wu, wt * wt + wu * wu
-        disc = np.maximum(pw * pw - ww * (pt * pt + pu * pu - 1.0), 0.0)
-        return np.maximum((np.sqrt(disc) - pw) / ww, 0.0)
+        out = []
+        for (n00, n01, n10, n11), (p0, p1), (w0, w1) in zip(self._entries, p, w, strict=True):
+            pt, pu = n00 * p0 + n01 * p1, n10 * p0 + n11 * p1
+            wt, wu = n00 * w0 + n01 * w1, n10 * w0 + n11 * w1
+            pw, ww = pt * wt + pu * wu, wt * wt + wu * wu
+            disc = pw * pw - ww * (pt * pt + pu * pu - 1.0)
+            exit = (math.sqrt(0.0 if disc <= 0.0 else disc) - pw) / ww
+            out.append(0.0 if exit <= 0.0 else exit)
+        return out
 
     def boundary(self, w: np.ndarray) -> np.ndarray:
         """shape (6, 2): the point of each workspace's boundary in the unit direction ``w``
@@ -145,8 +153,28 @@ def rear_margins(
 ) -> np.ndarray:
     """shape (6,): how far each foot can still travel along -d_i (d_i at the foot) before it
     leaves its workspace [m]."""
-    d_hat, _ = unit(support_directions(feet, v, w), fallback(v))
-    return workspaces.exit_distance(offsets, -d_hat)
+    return np.array(support_margins(workspaces, offsets.tolist(), feet.tolist(), v, w)[2])
+
+
+def support_margins(
+    workspaces: Workspaces, offsets: list, points: list, v: np.ndarray, w: float
+) -> tuple[list[tuple[float, float]], list[float], list[float]]:
+    """Per leg, in plain floats (twice a slice, see ``Workspaces.exits``): d_i at the
+    body-frame ``points`` r_i, |d_i|, and how far the foot at the offset ``offsets[i]`` can still
+    travel along -d_i before it leaves its workspace [m] (``offsets``, ``points``: six (x, y)).
+    The same operations as ``support_directions`` and ``unit`` on arrays, so the same bits."""
+    v0, v1 = float(v[0]), float(v[1])
+    if w == 0.0:
+        d = [(v0, v1)] * 6
+    else:
+        d = [(v0 + w * -y, v1 + w * x) for x, y in points]
+    length = [math.sqrt(x * x + y * y) for x, y in d]
+    if min(length) > 1e-12:
+        d_hat = [(x / n, y / n) for (x, y), n in zip(d, length, strict=True)]
+    else:  # a foot on the centre of the turn: rare, the arrays' way
+        d_hat = unit(np.array(d), fallback(v))[0].tolist()
+    margin = workspaces.exits(offsets, [(-x, -y) for x, y in d_hat])
+    return d, length, margin
 
 
 def fallback(v: np.ndarray) -> np.ndarray:

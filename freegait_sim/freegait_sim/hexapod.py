@@ -20,6 +20,7 @@ from freegait_msgs.workspace import (
     fallback,
     rear_margins,
     support_directions,
+    support_margins,
     support_twist,
     unit,
 )
@@ -238,6 +239,7 @@ class Hexapod:
     def __init__(self, params: HexapodParams | None = None) -> None:
         self.params = params or HexapodParams()
         self.nominal = self.params.nominal_points()
+        self._nominal = self.nominal.tolist()
         self.workspaces = self.params.workspaces()
         self.terrain = Terrain.flat()
         self._rng = np.random.default_rng()
@@ -299,11 +301,12 @@ class Hexapod:
             s.counters["rejected_unstable"] += 1
             pairs = ", ".join(f"{a}-{b}" for a, b in unstable_pairs(up))
             return self._hold(f"unstable command: neighbours {pairs} both up")
-        stuck = self.land([LEGS[i] for i in (s.lifted & ~up).nonzero()[0]])
+        up, lifted = up.tolist(), s.lifted.tolist()
+        stuck = self.land([leg for leg, u, a in zip(LEGS, up, lifted, strict=True) if a and not u])
         state, advance, terminated, truncated, info = self.lift(
-            [LEGS[i] for i in (up & ~s.lifted).nonzero()[0]]
+            [leg for leg, u, a in zip(LEGS, up, lifted, strict=True) if u and not a]
         )
-        info |= {"stuck": stuck, "executed": up.tolist()}
+        info |= {"stuck": stuck, "executed": up}
         return state, advance, terminated, truncated, info
 
     def land(self, legs: list[int]) -> list[int]:
@@ -334,15 +337,15 @@ class Hexapod:
         if s.motion is None:
             s.motion = support_twist(s.twist, s.heading, self.nominal + s.offsets)
         (v, w), s.motion = s.motion, None
-        lifted, offsets = s.lifted.copy(), s.offsets.copy()
-        triggers = np.zeros(6, dtype=bool)
-        triggers[[leg - 1 for leg in legs]] = True
-        triggers &= ~lifted
+        # Leg by leg in plain floats: on six legs numpy's calls cost more than the arithmetic (the
+        # same IEEE operations in the same order, so the same bits).
+        lifted, offsets = s.lifted.tolist(), s.offsets.tolist()
+        triggers = [False] * 6
+        for leg in legs:
+            triggers[leg - 1] = not lifted[leg - 1]
         # no step next to a leg that stays up (for want of a foothold)
         cancelled = [
-            LEGS[i]
-            for i in triggers.nonzero()[0]
-            if any(lifted[n - 1] for n in NEIGHBOURS[LEGS[i]])
+            leg for leg in LEGS if triggers[leg - 1] and any(lifted[n - 1] for n in NEIGHBOURS[leg])
         ]
         for leg in cancelled:
             triggers[leg - 1] = False
@@ -350,27 +353,34 @@ class Hexapod:
         stepped = 0.0
         if not self.standing:
             reach, rate, landing = self._landing(v, w)
-            # each stepper's displacement along its unit direction, in units of advance (a foot
-            # that supports moves |d_i| per unit): our choice, see docs/model.md
-            along = ((landing - offsets) * reach).sum(axis=1) / np.maximum(rate, MIN_RATE)
-            stepped = float(along[triggers].sum())
-            offsets[triggers] = landing[triggers]
-        lifted |= triggers
+            for i in [i for i, trigger in enumerate(triggers) if trigger]:
+                # the stepper's displacement along its unit direction, in units of advance (a
+                # foot that supports moves |d_i| per unit): our choice, see docs/model.md
+                (r0, r1), (l0, l1), (o0, o1) = reach[i], landing[i], offsets[i]
+                stepped += ((l0 - o0) * r0 + (l1 - o1) * r1) / max(rate[i], MIN_RATE)
+                offsets[i] = landing[i]
+        lifted = [a or b for a, b in zip(lifted, triggers, strict=True)]
         assert is_stable(lifted), "interlock: an unstable configuration was about to execute"
 
         # Balance mechanism (SPEC §1): s = S/n, cut to keep every supporter in its workspace.
-        support = ~lifted
-        wanted = max(stepped / int(support.sum()), 0.0)
-        d = support_directions(self.nominal + offsets, v, w)
-        d_hat, speed = unit(d, fallback(v))
-        margin = self.workspaces.exit_distance(offsets, -d_hat)
-        moving = support & (speed > 1e-12)
-        limit = float((margin[moving] / speed[moving]).min(initial=math.inf))
+        support = [not a for a in lifted]
+        wanted = max(stepped / support.count(True), 0.0)
+        points = [
+            (n0 + o0, n1 + o1) for (n0, n1), (o0, o1) in zip(self._nominal, offsets, strict=True)
+        ]
+        d, speed, margin = support_margins(self.workspaces, offsets, points, v, w)
+        limit = min(
+            (m / n for m, n, on in zip(margin, speed, support, strict=True) if on and n > 1e-12),
+            default=math.inf,
+        )
         advance = min(wanted, limit)
-        offsets[support] -= advance * d[support]
+        offsets = [
+            (o0 - advance * d0, o1 - advance * d1) if on else (o0, o1)
+            for (o0, o1), (d0, d1), on in zip(offsets, d, support, strict=True)
+        ]
         blocked = advance < wanted - 1e-12  # a limit equal to S/n up to rounding is no cut
         s.counters["blocked"] += int(blocked)
-        s.lifted, s.offsets = lifted, offsets
+        s.lifted, s.offsets = np.array(lifted), np.array(offsets)
         self._move_body(v, w, advance)
         info = {
             "advance": advance,
@@ -502,15 +512,15 @@ class Hexapod:
         k = self.workspaces.nearest(i, offset, candidates)
         return None if k is None else candidates[k]
 
-    def _landing(self, v: np.ndarray, w: float) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    def _landing(self, v: np.ndarray, w: float) -> tuple[list, list, list]:
         """Each leg's unit support direction at its nominal point, its length |d_i| and its
-        landing point (offset), shape (6, 2), (6,), (6, 2), for the twist (v̂, ω̂). The last
-        answer is kept: the twist changes far less often than the slices."""
-        key = (float(v[0]), float(v[1]), w)
+        landing point (offset), as lists of six (x, y), six floats and six (x, y), for the twist
+        (v̂, ω̂). The last answer is kept: the twist changes far less often than the slices."""
+        key = (v.tobytes(), w)
         if self._landing_cache[0] != key:
             reach, rate = unit(support_directions(self.nominal, v, w), fallback(v))
             landing = self.params.landing_fraction * self.workspaces.boundary(reach)
-            self._landing_cache = (key, (reach, rate, landing))
+            self._landing_cache = (key, (reach.tolist(), rate.tolist(), landing.tolist()))
         return self._landing_cache[1]
 
     def _move_body(self, v: np.ndarray, w: float, advance: float) -> None:
@@ -522,9 +532,11 @@ class Hexapod:
             a, b = math.sin(theta) / theta, (1.0 - math.cos(theta)) / theta
         else:
             a, b = 1.0, 0.0
-        body = advance * np.array([a * v[0] - b * v[1], b * v[0] + a * v[1]])
+        v0, v1 = float(v[0]), float(v[1])
+        x, y = advance * (a * v0 - b * v1), advance * (b * v0 + a * v1)  # in the body frame
         c, n = math.cos(s.yaw), math.sin(s.yaw)
-        s.position = s.position + np.array([c * body[0] - n * body[1], n * body[0] + c * body[1]])
+        px, py = s.position.tolist()
+        s.position = np.array([px + (c * x - n * y), py + (n * x + c * y)])
         s.yaw += theta
 
     def _hold(self, reason: str) -> tuple[LegStates, float, bool, bool, dict]:

@@ -156,3 +156,33 @@ def test_nearest_candidate_inside_the_legs_own_workspace(ellipses):
     # 0.03 u and 0.037 t are outside leg 3's ellipse; of the others 0.02 t + 0.002 u is nearer
     assert ellipses.nearest(2, target, candidates) == 1
     assert ellipses.nearest(2, target, candidates[[0, 3]]) is None
+
+
+def test_exit_distances_are_the_array_formula_bit_for_bit(ellipses):
+    """``exits`` (plain floats) against the formula on arrays it replaced: the same bits, a foot
+    outside or on the boundary heading out gives +0.0 (never -0.0), a NaN stays NaN."""
+    rng = np.random.default_rng(2)
+    n = ellipses._normalise
+    for _ in range(300):
+        p = rng.uniform(-0.05, 0.05, (6, 2))
+        w = rng.normal(size=(6, 2))
+        w /= np.linalg.norm(w, axis=1, keepdims=True)
+        pt, pu = (
+            n[:, 0, 0] * p[:, 0] + n[:, 0, 1] * p[:, 1],
+            n[:, 1, 0] * p[:, 0] + n[:, 1, 1] * p[:, 1],
+        )
+        wt, wu = (
+            n[:, 0, 0] * w[:, 0] + n[:, 0, 1] * w[:, 1],
+            n[:, 1, 0] * w[:, 0] + n[:, 1, 1] * w[:, 1],
+        )
+        pw, ww = pt * wt + pu * wu, wt * wt + wu * wu
+        disc = np.maximum(pw * pw - ww * (pt * pt + pu * pu - 1.0), 0.0)
+        want = np.maximum((np.sqrt(disc) - pw) / ww, 0.0)
+        assert ellipses.exit_distance(p, w).tobytes() == want.tobytes()
+    boundary = ellipses.boundary(np.tile([1.0, 0.0], (6, 1)))
+    out = ellipses.exit_distance(boundary, np.tile([1.0, 0.0], (6, 1)))
+    assert out.tobytes() == np.zeros(6).tobytes()
+    p = np.zeros((6, 2))
+    p[2, 0] = math.nan
+    got = ellipses.exit_distance(p, np.tile([1.0, 0.0], (6, 1)))
+    assert math.isnan(got[2]) and np.isfinite(np.delete(got, 2)).all()
