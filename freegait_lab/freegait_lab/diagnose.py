@@ -164,7 +164,7 @@ class TablePolicy:
         action = self.changes.get(s, feature_tripod(s))
         if self.learner is not None:
             self.values.append(float(self.learner.values(s)[action]))
-        return decision(action, rear_margin)
+        return decision(action, relations(rear_margin))
 
 
 FORK_SLICES = 21
@@ -202,7 +202,7 @@ class AgainstTripod:
                 for a in (tripod, action)
             ]
             self.cost.append(tried[0] - tried[1])
-        return decision(action, rear_margin)
+        return decision(action, relations(rear_margin))
 
     @property
     def partial(self) -> list[bool]:

@@ -31,6 +31,7 @@ from concurrent.futures import ProcessPoolExecutor
 
 import numpy as np
 
+from freegait_gait.rules import relations
 from freegait_gait.strategies import Decision
 from freegait_lab.diagnose import TablePolicy, feature_tripod
 from freegait_lab.experiment import fork_advance, run, scenario_params
@@ -77,7 +78,7 @@ class Forks(TablePolicy):
     def decide(self, slice_: int, lifted, rear_margin) -> Decision:
         own = super().decide(slice_, lifted, rear_margin)
         if situation("paper", lifted, rear_margin) == self.situation:
-            forks = [self._fork(decision(self.action, rear_margin)), self._fork(own)]
+            forks = [self._fork(decision(self.action, relations(rear_margin))), self._fork(own)]
             self.differences.append(forks[0] - forks[1])
         return own
 

@@ -22,10 +22,10 @@ from freegait_learner.partial_rules import (
 )
 
 
-def decision(action: int, rear_margin: Sequence[float]) -> Decision:
-    """The gait decision for ``action`` (an index into ``ACTIONS``)."""
+def decision(action: int, rels: str) -> Decision:
+    """The gait decision for ``action`` (an index into ``ACTIONS``) in the gait state ``rels``."""
     up = up_list(ACTIONS[action])
-    return Decision(up=up, relations=relations(rear_margin), virtual="", allowed=up)
+    return Decision(up=up, relations=rels, virtual="", allowed=up)
 
 
 class Learned:
@@ -64,9 +64,9 @@ class Learned:
 
     def decide(self, slice_: int, lifted: Sequence[bool], rear_margin: Sequence[float]) -> Decision:
         params = self.mirror.params
-        s = situation(params.features, lifted, rear_margin)
-        action = evaluate(self.mirror.rules, s, params, self.rng).action
-        return decision(action, rear_margin)
+        rels = relations(rear_margin)
+        s = situation(params.features, lifted, rear_margin, rels)
+        return decision(evaluate(self.mirror.rules, s, params, self.rng).action, rels)
 
 
 class Greedy:
@@ -79,5 +79,6 @@ class Greedy:
         self.learner = learner
 
     def decide(self, slice_: int, lifted: Sequence[bool], rear_margin: Sequence[float]) -> Decision:
-        s = situation(self.learner.params.features, lifted, rear_margin)
-        return decision(self.learner.greedy(s), rear_margin)
+        rels = relations(rear_margin)
+        s = situation(self.learner.params.features, lifted, rear_margin, rels)
+        return decision(self.learner.greedy(s), rels)

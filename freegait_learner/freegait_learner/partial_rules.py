@@ -172,9 +172,10 @@ alpha: the learner as it was before the diagnosis. The node's files:
 ``config/learner_<name>.yaml``, a layer on top of ``config/learner.yaml``."""
 
 
-def features(lifted: Sequence[bool], rear_margin: Sequence[float]) -> int:
-    """The 12-bit situation (SPEC §3) of a slice's leg states."""
-    rels = relations(rear_margin)
+def features(lifted: Sequence[bool], rear_margin: Sequence[float], rels: str | None = None) -> int:
+    """The 12-bit situation (SPEC §3) of a slice's leg states (``rels``: their relations, if
+    known)."""
+    rels = relations(rear_margin) if rels is None else rels
     s = 0
     for k, leg in enumerate(CIRCUIT):
         if lifted[leg - 1]:
@@ -190,10 +191,12 @@ advance of the tripod on the default workspaces (40 mm), so a leg below the firs
 slice's advance if it stays down, and one below the second limits it."""
 
 
-def margin_features(lifted: Sequence[bool], rear_margin: Sequence[float]) -> int:
+def margin_features(
+    lifted: Sequence[bool], rear_margin: Sequence[float], rels: str | None = None
+) -> int:
     """The 24-bit situation of the ``margins`` set: the paper's 12 bits, then for each leg (bits
     ``12 + 2*(leg-1) + j``) whether its rear margin is below ``MARGIN_LEVELS[j]``."""
-    s = features(lifted, rear_margin)
+    s = features(lifted, rear_margin, rels)
     for leg in range(6):
         for j, level in enumerate(MARGIN_LEVELS):
             if rear_margin[leg] < level:
@@ -217,9 +220,12 @@ def check_support(support: float) -> None:
         raise ValueError(f"support {support} out of [0, 1]")
 
 
-def situation(feature_set: str, lifted: Sequence[bool], rear_margin: Sequence[float]) -> int:
-    """The situation of a slice's leg states in ``feature_set``."""
-    return FEATURES[feature_set](lifted, rear_margin)
+def situation(
+    feature_set: str, lifted: Sequence[bool], rear_margin: Sequence[float], rels: str | None = None
+) -> int:
+    """The situation of a slice's leg states in ``feature_set`` (``rels``: their relations, if
+    known)."""
+    return FEATURES[feature_set](lifted, rear_margin, rels)
 
 
 def up_list(action: int) -> list[bool]:
@@ -255,8 +261,7 @@ def confidences(i: np.ndarray, beta: float, eta: float) -> np.ndarray:
     looks up eta's, beta. An eta outside (0, ``CONFIDENCE_TABLE``] is computed."""
     if not 0.0 < eta <= CONFIDENCE_TABLE:
         return confidence(i, beta, eta)
-    table = _confidence_table(beta, eta)
-    return table[np.minimum(i, len(table) - 1)]
+    return _confidence_table(beta, eta).take(i, mode="clip")
 
 
 @dataclass
@@ -328,6 +333,37 @@ class RuleSet:
             kept[which] = (rows, self.accordance(rows))
         return kept[which]
 
+    def situation_penalty(
+        self, situation: int, which: str, descend: bool = False
+    ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """``situation_rules(situation, which)``'s rows, the actions asked about (indexes into
+        ``ACTIONS``: all of them, or with ``descend`` those of ``valid``) and, shape (actions,
+        rows), 0.0 where the rule is in accordance with the action and inf where not: added to
+        the rows' blended errors, each action's first minimum is its most relevant rule (an
+        addition costs less than ``np.where``). Kept as ``situation_rules`` is."""
+        rows, ok = self.situation_rules(situation, which)
+        kept = self._situations[situation]
+        if ("penalty", which, descend) not in kept:
+            actions = np.flatnonzero(DESCENDING[situation & 0xFFF]) if descend else ACTION_INDEX
+            kept["penalty", which, descend] = rows, actions, np.where(ok[actions], 0.0, np.inf)
+        return kept["penalty", which, descend]
+
+    def predicting(
+        self, situation: int, action: int, command_winners: bool
+    ) -> tuple[np.ndarray, np.ndarray | None]:
+        """The rows of the active rules in accordance with ``action`` in ``situation`` (those
+        that predicted it, ascending) and, with ``command_winners``, a penalty of -inf for those
+        that cannot win (an empty command, but the empty rule's) and 0.0 for the others (None
+        without). Kept as ``situation_rules`` is."""
+        rows, ok = self.situation_rules(situation)
+        kept = self._situations[situation]
+        if ("predicting", action) not in kept:
+            rows = rows[ok[action]]
+            can_win = (self.command_mask[rows] != 0) | (rows == 0)
+            kept["predicting", action] = rows, np.where(can_win, 0.0, -np.inf)
+        rows, penalty = kept["predicting", action]
+        return rows, penalty if command_winners else None
+
     def accordance(self, rows: np.ndarray, actions: np.ndarray = ACTIONS) -> np.ndarray:
         """shape (len(actions), len(rows)): the command of the rule at ``rows[k]`` is part of
         action a (up masks)."""
@@ -338,9 +374,13 @@ class RuleSet:
     ) -> np.ndarray:
         """epsilon = e c + e_empty (1 - c), shape (N,); of the rules at ``rows`` only, given
         them."""
-        e, i = (self.e, self.i) if rows is None else (self.e[rows], self.i[rows])
+        e, i = (self.e, self.i) if rows is None else (self.e.take(rows), self.i.take(rows))
         c = confidences(i, params.beta, params.eta)
-        return e * c + self.e[0] * (1.0 - c)
+        blended = e * c
+        np.subtract(1.0, c, out=c)  # in place (c is a new array): one pass and no allocation less
+        c *= self.e[0]
+        blended += c
+        return blended
 
     def find(self, vm: int, vv: int, cm: int, cv: int) -> bool:
         """Whether a rule with this view and command exists."""
@@ -383,12 +423,11 @@ class Evaluation:
     """What ``evaluate`` saw in one situation.
 
     Attributes:
-        winners: shape (18,), row of the winning rule for each action.
-        guesses: shape (18,), the sampled guess of each action.
+        guesses: shape (18,), the sampled guess of each action (-inf for the actions not
+            among the candidates).
         action: index into ``ACTIONS`` of the executed action (largest guess).
     """
 
-    winners: np.ndarray
     guesses: np.ndarray
     action: int
 
@@ -426,9 +465,14 @@ def supported(
     the best-supported candidate's. Where no rule singles out any candidate, every one is left."""
     free = 0b111111 & ~lifted_mask(situation) if params.descend else 0b111111
     rows, ok = rules.situation_rules(situation, free)
-    support = np.where(ok, rules.updates[rows], 0).max(axis=1, initial=0)
-    best = support[candidates].max()
-    return candidates & (support >= params.support * best) if best else candidates
+    asked = np.flatnonzero(candidates)
+    support = (ok[asked] * rules.updates[rows]).max(axis=1, initial=0)  # updates where ok, else 0
+    best = support.max()
+    if not best:
+        return candidates
+    left = np.zeros(len(ACTIONS), dtype=bool)
+    left[asked[support >= params.support * best]] = True
+    return left
 
 
 def ranked(rules: RuleSet, situation: int, params: PartialRuleParams, depth: int) -> np.ndarray:
@@ -437,27 +481,46 @@ def ranked(rules: RuleSet, situation: int, params: PartialRuleParams, depth: int
     where it has fewer. Row 0 of the result are the winners (SPEC §3); with ``pessimism`` k > 1,
     once ``consolidating``, each action's winner is the rule of lowest q among its k most relevant
     (the first of them on a tie)."""
-    rows, ok = rules.situation_rules(situation, "winners" if params.command_winners else "active")
+    rows, actions, penalty = rules.situation_penalty(situation, _which(params))
     # each action's rules by their blended error, the others out of reach: the first minimum
-    # of a column is the most relevant rule, the oldest (lowest row) of those tied
-    error = np.where(ok, rules.blended_error(params, rows), np.inf)
-    actions = ACTION_INDEX
+    # of a row is the most relevant rule, the oldest (lowest row) of those tied
+    error = penalty + rules.blended_error(params, rows)
     pessimism = params.pessimism if params.pessimism > 1 and consolidating(rules, params) else 0
-    out = np.zeros((max(depth, pessimism), len(ACTIONS)), dtype=np.int64)
-    for k in range(len(out)):  # each action's most relevant rule, then struck off for the next
+    first = error.argmin(axis=1)
+    out = [rows[first]]  # the empty rule is in accordance with every action: never out of reach
+    for _ in range(1, max(depth, pessimism)):  # struck off, each action's next most relevant
+        error[actions, first] = np.inf
         first = error.argmin(axis=1)
-        out[k] = np.where(np.isfinite(error[actions, first]), rows[first], 0)
-        if k + 1 < len(out):
-            error[actions, first] = np.inf
+        out.append(np.where(np.isfinite(error[actions, first]), rows[first], 0))
+    out = np.array(out)
     if pessimism:
         out[0] = out[rules.q[out[:pessimism]].argmin(axis=0), actions]
     return out[:depth]
+
+
+def _which(params: PartialRuleParams) -> str:
+    """The rules that can win an action (``RuleSet.situation_rules``)."""
+    return "winners" if params.command_winners else "active"
 
 
 def winners(rules: RuleSet, situation: int, params: PartialRuleParams) -> np.ndarray:
     """shape (18,): the most relevant active rule in accordance with each action (ties: the
     lowest row, i.e. the oldest rule). The empty rule is always a candidate."""
     return ranked(rules, situation, params, 1)[0]
+
+
+def valid_values(rules: RuleSet, situation: int, params: PartialRuleParams) -> np.ndarray:
+    """shape (18,): each action's winner's q, -inf for an action the situation does not have
+    (``valid``). Only those actions' winners are found: with ``descend``, a situation with legs
+    in the air has a few of the 18."""
+    values = np.full(len(ACTIONS), -np.inf)
+    if params.pessimism > 1 and consolidating(rules, params):  # winners from their ranks
+        ok = valid(situation, params)
+        values[ok] = rules.q[winners(rules, situation, params)[ok]]
+        return values
+    rows, actions, penalty = rules.situation_penalty(situation, _which(params), params.descend)
+    values[actions] = rules.q[rows[(penalty + rules.blended_error(params, rows)).argmin(axis=1)]]
+    return values
 
 
 def consolidating(rules: RuleSet, params: PartialRuleParams) -> bool:
@@ -480,14 +543,15 @@ def evaluate(
     ``explore=False``, or rules that are ``consolidating``, take the winners' q (what the rules
     have learned; ``rng`` is not drawn from); consolidating with ``support``, only the actions
     ``supported`` are candidates."""
-    w = winners(rules, situation, params)
-    guesses = rules.q[w].copy()
-    if explore and not consolidating(rules, params):
+    if explore and not consolidating(rules, params):  # one draw for each winner of the 18
+        w = winners(rules, situation, params)
         unique, index = np.unique(w, return_inverse=True)
         width = rules.blended_error(params, unique)
         if params.fading:
             width = width / np.sqrt(rules.updates[unique] + 1.0)
-        guesses += (rng.uniform(-2.0, 2.0, size=len(unique)) * width)[index]
+        guesses = rules.q[w] + (rng.uniform(-2.0, 2.0, size=len(unique)) * width)[index]
+    else:
+        guesses = valid_values(rules, situation, params)
     candidates = valid(situation, params)
     if params.support and consolidating(rules, params):
         candidates = supported(rules, situation, params, candidates)
@@ -498,7 +562,7 @@ def evaluate(
         action = int(np.lexsort([*(rules.q[row] for row in top[:0:-1]), guesses])[-1])
     else:
         action = int(best[0])
-    return Evaluation(winners=w, guesses=guesses, action=action)
+    return Evaluation(guesses=guesses, action=action)
 
 
 class PartialRuleLearner:
@@ -542,8 +606,7 @@ class PartialRuleLearner:
     def values(self, situation: int) -> np.ndarray:
         """shape (18,): each action's value, its winner's q (-inf for an action the situation
         does not have): what a greedy choice compares."""
-        values = self.rules.q[winners(self.rules, situation, self.params)]
-        return np.where(valid(situation, self.params), values, -np.inf)
+        return valid_values(self.rules, situation, self.params)
 
     def observe(self, situation: int, action: int) -> None:
         """Record the situation and the action executed (when another component chose it)."""
@@ -571,24 +634,27 @@ class PartialRuleLearner:
         # r + gamma v(s') by default (n_step, average_values: freegait_learner.returns)
         target = part + self.returns.discount * float(self.values(next_situation).max())
         self.target = target
-        rows, ok = r.situation_rules(situation)
-        rows = rows[ok[action]]
+        rows, cannot_win = r.predicting(situation, action, p.command_winners)
         eps = r.blended_error(p, rows)
         # the prediction: the executed action's winner, the most relevant of these rows that can
         # win (with command_winners, not a rule with an empty command but the empty rule)
-        can_win = (r.command_mask[rows] != 0) | (rows == 0) if p.command_winners else True
-        winner = np.where(can_win, 1.0 / (1.0 + eps), -np.inf).argmax()
+        relevance = 1.0 / (1.0 + eps)
+        winner = (relevance if cannot_win is None else relevance + cannot_win).argmax()
         prediction, miss_at = r.q[rows[winner]], 2.0 * eps[winner]
-        q_old, e_old, i_old = r.q[rows], r.e[rows], r.i[rows]
+        q_old, e_old, i_old = r.q.take(rows), r.e.take(rows), r.i.take(rows)
         error = np.abs(target - q_old)
-        n = r.updates[rows]
-        m = np.maximum(alpha, 1.0 / (n + 1.0))
+        n = r.updates.take(rows)
+        # step sizes max(alpha, 1/(n + 1)) and max(alpha, 1/(n + 2)); alpha 0 (consolidating)
+        # leaves the averages
+        m, k = 1.0 / (n + 1.0), 1.0 / (n + 2.0)
+        if alpha:
+            m, k = np.maximum(alpha, m), np.maximum(alpha, k)
         r.q[rows] = q_old + m * (target - q_old)
         # The error keeps its value before the first update as one sample (1/(n + 2)): with m = 1
         # the first update would set e = |q* - q| = 0 whenever the first target equals the
         # initial q (a robot that does not move: 0 = 0). e of the empty rule is the floor of
         # every interval, so that would end exploration for good.
-        r.e[rows] = e_old + np.maximum(alpha, 1.0 / (n + 2.0)) * (error - e_old)
+        r.e[rows] = e_old + k * (error - e_old)
         inside = error <= 2.0 * eps
         r.i[rows] = np.where(inside, i_old + 1, np.maximum(i_old - 1, 0))
         r.updates[rows] = n + 1

@@ -76,5 +76,9 @@ class Returns:
         return q[: len(rewards)]
 
     def _part(self, rewards: Sequence[float]) -> float:
-        """The rewards' part of a target: c (r_t + γ r_(t+1) + ...)."""
-        return self.scale * sum(self.gamma**j * r for j, r in enumerate(rewards))
+        """The rewards' part of a target: c (r_t + γ r_(t+1) + ...), added in order (not with
+        ``sum``, whose floats Python 3.12 adds with compensation: other bits than 3.11's)."""
+        total = 0.0
+        for j, r in enumerate(rewards):
+            total += self.gamma**j * r
+        return self.scale * total
