@@ -343,10 +343,11 @@ class RuleSet:
         addition costs less than ``np.where``). Kept as ``situation_rules`` is."""
         rows, ok = self.situation_rules(situation, which)
         kept = self._situations[situation]
-        if ("penalty", which, descend) not in kept:
-            actions = np.flatnonzero(DESCENDING[situation & 0xFFF]) if descend else ACTION_INDEX
-            kept["penalty", which, descend] = rows, actions, np.where(ok[actions], 0.0, np.inf)
-        return kept["penalty", which, descend]
+        some = descend and lifted_mask(situation) != 0  # else every action is the situation's
+        if ("penalty", which, some) not in kept:
+            actions = np.flatnonzero(DESCENDING[situation & 0xFFF]) if some else ACTION_INDEX
+            kept["penalty", which, some] = rows, actions, np.where(ok[actions], 0.0, np.inf)
+        return kept["penalty", which, some]
 
     def predicting(
         self, situation: int, action: int, command_winners: bool
