@@ -466,7 +466,7 @@ def supported(
     the best-supported candidate's. Where no rule singles out any candidate, every one is left."""
     free = 0b111111 & ~lifted_mask(situation) if params.descend else 0b111111
     rows, ok = rules.situation_rules(situation, free)
-    asked = np.flatnonzero(candidates)
+    asked = candidates.nonzero()[0]
     support = (ok[asked] * rules.updates[rows]).max(axis=1, initial=0)  # updates where ok, else 0
     best = support.max()
     if not best:
@@ -514,7 +514,8 @@ def valid_values(rules: RuleSet, situation: int, params: PartialRuleParams) -> n
     """shape (18,): each action's winner's q, -inf for an action the situation does not have
     (``valid``). Only those actions' winners are found: with ``descend``, a situation with legs
     in the air has a few of the 18."""
-    values = np.full(len(ACTIONS), -np.inf)
+    values = np.empty(len(ACTIONS))
+    values.fill(-np.inf)  # (np.full's Python wrapper costs more than the array)
     if params.pessimism > 1 and consolidating(rules, params):  # winners from their ranks
         ok = valid(situation, params)
         values[ok] = rules.q[winners(rules, situation, params)[ok]]
@@ -566,6 +567,11 @@ def evaluate(
     return Evaluation(guesses=guesses, action=action)
 
 
+NO_IDS = np.zeros(0, dtype=np.int64)
+"""No rule ids (read-only)."""
+NO_IDS.flags.writeable = False
+
+
 class PartialRuleLearner:
     """Online learner: ``act`` on a situation, then ``learn`` from the reward and the next one."""
 
@@ -586,7 +592,7 @@ class PartialRuleLearner:
         # of the active rules, as an array: a list of them cost a twentieth of a slice)
         self.created_ids: list[int] = []
         self.removed_ids: list[int] = []
-        self.updated_ids = np.zeros(0, dtype=np.int64)
+        self.updated_ids = NO_IDS
 
     @property
     def changed_ids(self) -> np.ndarray:
@@ -623,7 +629,7 @@ class PartialRuleLearner:
             raise RuntimeError("learn() before act() or observe()")
         p, r = self.params, self.rules
         self.created_ids, self.removed_ids = [], []
-        self.updated_ids = np.zeros(0, dtype=np.int64)
+        self.updated_ids = NO_IDS
         settled = consolidating(r, p)
         alpha = 0.0 if settled else p.alpha
         ready = self.returns.push(*self._last, reward, stream)
@@ -657,7 +663,7 @@ class PartialRuleLearner:
         # every interval, so that would end exploration for good.
         r.e[rows] = e_old + k * (error - e_old)
         inside = error <= 2.0 * eps
-        r.i[rows] = np.where(inside, i_old + 1, np.maximum(i_old - 1, 0))
+        r.i[rows] = np.maximum(i_old + np.where(inside, 1, -1), 0)  # up one, or down one to 0
         r.updates[rows] = n + 1
         self.updated_ids = r.ids[rows]
         if not settled and abs(target - prediction) > (miss_at if p.create_on_miss else r.e[0]):

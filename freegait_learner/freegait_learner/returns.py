@@ -44,6 +44,8 @@ class Returns:
         self.scale = 1.0 - gamma if average else 1.0
         self.discount = self.scale * gamma**n
         """The weight of v(s_(t+n)) in a target."""
+        self._weights = [gamma**j for j in range(n)]
+        """γ^j, the weight of a target's j-th reward."""
         self.pending: dict[Hashable, deque[tuple[int, int, float]]] = {}
 
     def push(
@@ -53,7 +55,9 @@ class Returns:
         oldest waiting slice's (situation, action, the rewards' part of its target) once its
         ``n`` rewards are known, else None. Its target is that part + ``discount`` · v(s), s the
         situation after the slice just added."""
-        waiting = self.pending.setdefault(stream, deque())
+        waiting = self.pending.get(stream)
+        if waiting is None:
+            waiting = self.pending[stream] = deque()
         waiting.append((situation, action, reward))
         if len(waiting) < self.n:
             return None
@@ -79,6 +83,6 @@ class Returns:
         """The rewards' part of a target: c (r_t + γ r_(t+1) + ...), added in order (not with
         ``sum``, whose floats Python 3.12 adds with compensation: other bits than 3.11's)."""
         total = 0.0
-        for j, r in enumerate(rewards):
-            total += self.gamma**j * r
+        for weight, r in zip(self._weights, rewards, strict=False):  # fewer at a run's end
+            total += weight * r
         return self.scale * total
