@@ -18,12 +18,14 @@ from freegait_learner.partial_rules import (
     describe,
     evaluate,
     features,
+    lifted_mask,
     margin_features,
     ranked,
     situation,
     supported,
     up_list,
     valid,
+    valid_values,
     winners,
 )
 from freegait_learner.qlearning import QLearner, QLearningParams
@@ -354,6 +356,31 @@ def test_ranked_lists_each_actions_most_relevant_rules_in_order(command_winners)
             expected = sorted(rows, key=lambda row: (eps[row], row))[:4]
             assert list(top[:, a]) == expected + [0] * (4 - len(expected))
     assert len(r) > 100
+
+
+@pytest.mark.parametrize(
+    "changes", [{}, {"descend": False}, {"command_winners": False}, {"pessimism": 2}]
+)
+def test_the_values_and_the_support_of_a_situations_actions_are_their_definitions(changes):
+    # valid_values finds the winners of the situation's actions only, supported compares the
+    # support of the candidates only: against the definitions on all 18 actions, in each of the
+    # 4096 situations, on the rules of a learning run, before and after it consolidates.
+    params = PartialRuleParams(mu=150, consolidate=400, **changes)
+    learner = PartialRuleLearner(params)
+    for slices in (300, 200):
+        for _ in walk(learner, slices):
+            pass
+        r = learner.rules
+        for s in range(4096):
+            q = np.where(valid(s, params), r.q[winners(r, s, params)], -np.inf)
+            assert valid_values(r, s, params).tobytes() == q.tobytes()
+            free = 0b111111 & ~lifted_mask(s) if params.descend else 0b111111
+            rows, ok = r.situation_rules(s, free)
+            support = np.where(ok, r.updates[rows], 0).max(axis=1, initial=0)
+            candidates = valid(s, params)
+            best = support[candidates].max()
+            want = candidates & (support >= params.support * best) if best else candidates
+            assert np.array_equal(supported(r, s, params, candidates), want)
 
 
 def test_the_confidence_looked_up_is_the_formulas_bit_for_bit():
