@@ -12,6 +12,7 @@ before the key has the defaults.
 
 from __future__ import annotations
 
+import itertools
 import json
 import math
 import os
@@ -126,8 +127,11 @@ def from_dict(data, source: str = "rule set") -> RuleFile:
         raise RuleFileError(f"{source}: missing or bad field ({exc!r})") from exc
     if not rows or cols["view_mask"][0] != 0 or cols["command_mask"][0] != 0:
         raise RuleFileError(f"{source}: the first rule must be the empty rule")
-    if not 1 <= n_initial <= len(rows) or len(set(cols["id"])) != len(rows):
-        raise RuleFileError(f"{source}: inconsistent n_initial or duplicate ids")
+    if not 1 <= n_initial <= len(rows):
+        raise RuleFileError(f"{source}: n_initial {n_initial} for {len(rows)} rules")
+    if any(b <= a for a, b in itertools.pairwise(cols["id"])):
+        # the learner's order of its rules (ties in evaluation go to the first): a message's too
+        raise RuleFileError(f"{source}: rule ids not ascending (or duplicated)")
     if next_id <= max(cols["id"]):
         raise RuleFileError(f"{source}: next_id {next_id} not above every id")
     params = _params(data, features, source)

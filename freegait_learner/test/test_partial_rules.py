@@ -512,6 +512,10 @@ def test_bad_values_in_a_rule_file_are_refused(tmp_path):
     data["rules"][2]["command_mask"] = 64
     with pytest.raises(rulefile.RuleFileError, match="out of range"):
         rulefile.from_dict(data)
+    data = rulefile.to_dict(three_rules(), PartialRuleParams())
+    data["rules"][1]["id"], data["rules"][2]["id"] = 2, 1
+    with pytest.raises(rulefile.RuleFileError, match="rule ids not ascending"):
+        rulefile.from_dict(data)
 
 
 def test_a_failed_save_leaves_the_previous_file(tmp_path, monkeypatch):

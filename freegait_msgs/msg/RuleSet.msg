@@ -14,7 +14,8 @@ bool snapshot             # true: rules is the whole set (removed_ids empty); fa
 # Elementary actions (bit leg-1 of the command masks): leg up (1) or down (0) for the slice.
 # Arrays rather than one message per rule: a sequence of numbers is copied in one go, a message per
 # rule is built and read field by field in Python (most of the learning graph's time; README).
-uint32[] ids              # identifier, unique within a rule set, stable while the rule lives
+uint32[] ids              # identifier, stable while the rule lives; strictly ascending (the
+                          # learner's order of its rules: evaluation breaks ties by it)
 string features           # the feature set the views test: paper (12 bits) or margins (24)
 uint32[] view_mask        # which features the view tests
 uint32[] view_values      # required feature values (only bits set in view_mask matter)

@@ -43,6 +43,12 @@ def _finite(values: Iterable[float]) -> bool:
     return all(math.isfinite(v) for v in values)
 
 
+def _floats(values) -> list[float]:
+    """A message's float array (numpy for fixed sizes) as Python floats: a loop over numpy's
+    elements makes a numpy scalar of each, several times the cost of the whole check."""
+    return np.asarray(values, dtype=np.float64).tolist()
+
+
 def stable_up_set(up) -> str | None:
     """None when ``up`` (6 booleans) is one of the 18 sets the stability rule allows."""
     if len(up) != 6:
@@ -55,10 +61,10 @@ def leg_states(msg) -> str | None:
     """A ``freegait_msgs/LegStates`` a controller can act on."""
     if not (math.isfinite(msg.heading) and math.isfinite(msg.turn)):
         return f"heading {msg.heading} / turn {msg.turn} not finite"
-    feet = [*msg.foot_x, *msg.foot_y]
+    feet = _floats(msg.foot_x) + _floats(msg.foot_y)
     if not _finite(feet) or any(abs(v) > MAX_POSITION for v in feet):
         return "foot positions not finite or out of range"
-    margins = list(msg.rear_margin)
+    margins = _floats(msg.rear_margin)
     if not _finite(margins) or any(m < 0.0 or m > MAX_POSITION for m in margins):
         return f"rear margins {margins} not finite, negative or out of range"
     return stable_up_set(msg.lifted)
@@ -113,8 +119,8 @@ def rule_set(msg) -> str | None:
     if not (math.isfinite(msg.empty_rule_error) and msg.empty_rule_error >= 0.0):
         return f"empty rule error {msg.empty_rule_error}"
     ids = np.asarray(msg.ids)
-    if len(np.unique(ids)) != n:
-        return "duplicate rule ids"
+    if not (ids[1:] > ids[:-1]).all():  # ascending: unique, and the learner's order of rows
+        return "rule ids not ascending (or duplicated)"
     if msg.features not in FEATURE_BITS:
         return f"unknown features {msg.features[:32]!r}"
     width = FEATURE_BITS[msg.features]
