@@ -36,7 +36,7 @@ def rule_set_msg(
     fleet's learner)."""
     robots = robots or {}
     snapshot = changed_ids is None
-    rows = slice(None) if snapshot else np.flatnonzero(np.isin(rules.ids, changed_ids))
+    rows = slice(None) if snapshot else _rows(rules.ids, changed_ids)
     return RuleSetMsg(
         header=Header(stamp=stamp),
         slice=slice_,
@@ -51,6 +51,19 @@ def rule_set_msg(
         robots=list(robots),
         robots_next=list(robots.values()),
     )
+
+
+def _rows(ids: np.ndarray, wanted: Sequence[int] | np.ndarray) -> np.ndarray:
+    """The rows, ascending, of the ``ids`` (ascending, as a rule set keeps them) that are among
+    ``wanted`` (in any order; ids not held are passed over): ``np.isin``'s answer, at a fraction
+    of its cost on a rule set at its cap."""
+    wanted = np.asarray(wanted, dtype=np.int64)
+    if not len(ids) or not len(wanted):
+        return np.zeros(0, dtype=np.int64)
+    at = np.minimum(np.searchsorted(ids, wanted), len(ids) - 1)
+    held = np.zeros(len(ids), dtype=bool)
+    held[at[ids[at] == wanted]] = True
+    return held.nonzero()[0]
 
 
 EVALUATION = (
@@ -74,6 +87,8 @@ _FIELDS = {
 }
 
 
+_ATTRS = tuple(attr for attr, _ in _FIELDS.values())
+_MESSAGE_FIELD = {attr: field for field, (attr, _) in _FIELDS.items()}
 _VALUES = ("q", "e", "i", "updates")
 """The rule set arrays an update changes (the views and commands stay)."""
 
@@ -91,6 +106,7 @@ class RuleMirror:
         self.slice: int | None = None
         self.stamp: int | None = None  # header stamp of the message taken last [ns]
         self.pending: dict[int, RuleSetMsg] = {}  # increments kept for later, by slice
+        self._evaluation: tuple | None = None  # the message fields ``params`` was built from
 
     def stale(self, msg: RuleSetMsg) -> bool:
         """Whether ``msg`` was published before the message of the rules held (header stamps:
@@ -124,18 +140,15 @@ class RuleMirror:
 
     def _take(self, msg: RuleSetMsg) -> None:
         ids = np.asarray(msg.ids, dtype=np.int64)
-        cols = {
-            attr: np.asarray(getattr(msg, field), dtype=_dtype(attr))
-            for field, (attr, _) in _FIELDS.items()
-        }
         old = self.rules
         if not msg.snapshot and not msg.removed_ids:
             at = np.minimum(np.searchsorted(old.ids, ids), len(old) - 1)
             if np.array_equal(old.ids[at], ids):  # only values changed, of rules held: in
                 for attr in _VALUES:  # place, so that their situations' rules stay known
-                    getattr(old, attr)[at] = cols[attr]
+                    getattr(old, attr)[at] = _column(msg, attr)
                 self._params(msg)
                 return
+        cols = {attr: _column(msg, attr) for attr in _ATTRS}
         if not msg.snapshot:  # keep the rules neither changed nor removed, add the changed ones
             keep = ~np.isin(old.ids, np.concatenate([ids, np.array(msg.removed_ids, np.int64)]))
             ids = np.concatenate([old.ids[keep], ids])
@@ -151,10 +164,13 @@ class RuleMirror:
         self._params(msg)
 
     def _params(self, msg: RuleSetMsg) -> None:
-        """The evaluation's parameters, the slice and the stamp of the message taken."""
-        self.params = PartialRuleParams(
-            beta=msg.beta, eta=msg.eta, **{name: getattr(msg, name) for name in EVALUATION}
-        )
+        """The evaluation's parameters (built again only when they change: a learner's stay),
+        the slice and the stamp of the message taken."""
+        values = (msg.beta, msg.eta, *(getattr(msg, name) for name in EVALUATION))
+        if values != self._evaluation:
+            names = ("beta", "eta", *EVALUATION)
+            self.params = PartialRuleParams(**dict(zip(names, values, strict=True)))
+            self._evaluation = values
         self.slice = msg.slice
         self.stamp = _nanoseconds(msg)
 
@@ -163,5 +179,7 @@ def _nanoseconds(msg: RuleSetMsg) -> int:
     return msg.header.stamp.sec * 1_000_000_000 + msg.header.stamp.nanosec
 
 
-def _dtype(attr: str):
-    return np.float64 if attr in ("q", "e") else np.int64
+def _column(msg: RuleSetMsg, attr: str) -> np.ndarray:
+    """The message's array of the rule set's ``attr`` as the rule set keeps it."""
+    dtype = np.float64 if attr in ("q", "e") else np.int64
+    return np.asarray(getattr(msg, _MESSAGE_FIELD[attr]), dtype)

@@ -266,7 +266,8 @@ def confidences(i: np.ndarray, beta: float, eta: float) -> np.ndarray:
 
 @dataclass
 class RuleSet:
-    """Rules as parallel arrays (row 0 is the empty rule; rows ``< n_initial`` are initial)."""
+    """Rules as parallel arrays (row 0 is the empty rule; rows ``< n_initial`` are initial), in
+    the order of their ids (ascending: a new rule gets the next id and goes last)."""
 
     view_mask: np.ndarray
     view_values: np.ndarray

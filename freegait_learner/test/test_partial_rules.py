@@ -597,6 +597,32 @@ def test_rule_mirror_follows_increments_with_creations_and_removals():
     assert np.array_equal(mirror.rules.q, learner.rules.q)
 
 
+def test_an_increment_carries_the_rules_asked_for_in_the_rule_sets_order():
+    from freegait_learner.conversions import RuleMirror, rule_set_msg
+
+    learner = PartialRuleLearner(PartialRuleParams(mu=200))
+    for _ in walk(learner, 400):
+        pass
+    rules, rng = learner.rules, np.random.default_rng(3)
+    assert len(rules) == 200 and rules.next_id > 220  # rules removed: gaps among the ids
+    for _ in range(50):
+        asked = rng.integers(0, rules.next_id + 5, size=rng.integers(0, 300))  # with repeats
+        msg = rule_set_msg(rules, learner.params, 1, at(1), asked, [])
+        rows = np.flatnonzero(np.isin(rules.ids, asked))  # the definition
+        assert np.array_equal(msg.ids, rules.ids[rows])
+        assert np.array_equal(msg.q, rules.q[rows])
+        assert np.array_equal(msg.view_mask, rules.view_mask[rows])
+    # the mirror takes the evaluation's switches of each message, changed or not
+    mirror = RuleMirror()
+    assert mirror.apply(rule_set_msg(rules, learner.params, 0, at(0)))
+    assert (mirror.params.pessimism, mirror.params.support) == (0, 0.1)
+    other = PartialRuleParams(mu=200, pessimism=2, support=0.3)
+    assert mirror.apply(rule_set_msg(rules, other, 1, at(1), [], []))
+    assert (mirror.params.pessimism, mirror.params.support) == (2, 0.3)
+    assert mirror.apply(rule_set_msg(rules, other, 2, at(2), [], []))
+    assert mirror.params.pessimism == 2
+
+
 def test_rule_mirror_keeps_increments_that_come_before_their_snapshot():
     # At start the latched snapshot can arrive after the first increments (another topic).
     from freegait_learner.conversions import RuleMirror, rule_set_msg
