@@ -2,17 +2,23 @@
 
 from __future__ import annotations
 
+import contextlib
 import math
 
 import numpy as np
 import pytest
+import rclpy
 from conftest import Driver
+from diagnostic_msgs.msg import DiagnosticArray
 from geometry_msgs.msg import Twist, Vector3
+from rclpy.context import Context
+from rclpy.node import Node
 from rclpy.parameter import Parameter
-from rclpy.qos import QoSProfile
+from rclpy.qos import QoSProfile, ReliabilityPolicy
+from std_msgs.msg import String
 
-from freegait_gait.node import GaitNode
-from freegait_msgs.contract import LATCHED_QOS, LEG_STATES
+from freegait_gait.node import DIAGNOSTIC_NAME, GaitNode
+from freegait_msgs.contract import DIAGNOSTICS, LATCHED_QOS, LEG_STATES, RULES, STREAM_QOS
 from freegait_msgs.msg import LegStates
 from freegait_msgs.robot import is_stable
 from freegait_sim.node import SimNode
@@ -119,3 +125,47 @@ def test_a_yaw_only_cmd_vel_turns_the_robot_in_place(graph):
     assert turned > 2 * math.pi  # more than a full turn in 41 slices
     assert all(is_stable(s.lifted) for s in teleop.states.values())
     assert not any(r.held for r in teleop.rewards.values())
+
+
+@contextlib.contextmanager
+def own_participant(domain: int, name: str):
+    """A node on a context (a DDS participant) of its own in ``domain``."""
+    context = Context()
+    rclpy.init(context=context, domain_id=domain)
+    node = Node(name, context=context)
+    try:
+        yield node
+    finally:
+        node.destroy_node()
+        rclpy.try_shutdown(context=context)
+
+
+def test_publishers_whose_messages_cannot_arrive_are_warned_of_once_and_counted(graph):
+    """The nodes' subscriptions have no QoS event handlers (node_main.QUIET_SUBSCRIPTION): the
+    node's 1 Hz check finds what rclpy's handlers would have warned of."""
+    graph.add(GaitNode)
+    sim = graph.add(SimNode)
+    foreign = graph.add(lambda **kw: Node("foreign", **kw))
+    best_effort = QoSProfile(depth=1, reliability=ReliabilityPolicy.BEST_EFFORT)
+    foreign.create_publisher(LegStates, LEG_STATES, best_effort)  # the gait takes them reliably
+    statuses = []  # the gait node's diagnostics
+    foreign.create_subscription(
+        DiagnosticArray, DIAGNOSTICS,
+        lambda m: statuses.extend(s for s in m.status if s.name == DIAGNOSTIC_NAME), STREAM_QOS,
+    )  # fmt: skip
+    want = {"incompatible /freegait/leg_states": "1", "incompatible /freegait/rules": "1"}
+
+    def counted(status) -> dict[str, str]:
+        return {kv.key: kv.value for kv in status.values if kv.key.startswith("incompatible")}
+
+    # another type: from a participant of its own (DDS refuses two types of a topic in one)
+    with own_participant(graph.domain, "stranger") as stranger:
+        stranger.create_publisher(String, RULES, STREAM_QOS)
+        graph.spin_until(lambda: statuses and counted(statuses[-1]) == want)
+        assert "2 inputs dropped" in statuses[-1].message
+        # the sim's leg states (LATCHED_QOS, as the contract has them) are not counted
+        assert sim.inputs.counts == {}
+        # once each: two seconds later the same publishers are not counted again
+        seen = len(statuses)
+        graph.spin_until(lambda: len(statuses) >= seen + 2)
+        assert counted(statuses[-1]) == want

@@ -31,7 +31,14 @@ from freegait_msgs.contract import (
     TAKE_ALL_QOS,
 )
 from freegait_msgs.msg import GaitState, LegStates, RuleSet, StepCommand
-from freegait_msgs.node_main import QUIET, InputGuard, declare_parameters, diagnostics, run_node
+from freegait_msgs.node_main import (
+    QUIET,
+    QUIET_SUBSCRIPTION,
+    InputGuard,
+    declare_parameters,
+    diagnostics,
+    run_node,
+)
 from freegait_msgs.params import param
 
 
@@ -109,9 +116,14 @@ class GaitNode(Node):
         self.pub_state = self.create_publisher(
             GaitState, GAIT_STATE, STREAM_QOS, event_callbacks=QUIET
         )
-        self.create_subscription(LegStates, LEG_STATES, self.on_leg_states, TAKE_ALL_QOS)
-        self.create_subscription(RuleSet, RULES, self.on_rules, RULES_QOS)
-        self.create_subscription(RuleSet, RULES_SNAPSHOT, self.on_rules, TAKE_ALL_QOS)
+        for msg_type, topic, callback, qos in (
+            (LegStates, LEG_STATES, self.on_leg_states, TAKE_ALL_QOS),
+            (RuleSet, RULES, self.on_rules, RULES_QOS),
+            (RuleSet, RULES_SNAPSHOT, self.on_rules, TAKE_ALL_QOS),
+        ):
+            self.create_subscription(
+                msg_type, topic, callback, qos, event_callbacks=QUIET_SUBSCRIPTION
+            )
         self.pub_diag = self.create_publisher(
             DiagnosticArray, DIAGNOSTICS, STREAM_QOS, event_callbacks=QUIET
         )
@@ -186,7 +198,8 @@ class GaitNode(Node):
 
     def watchdog(self) -> None:
         """1 Hz: the node's diagnostics; a robot that stands because its strategy waits says
-        why."""
+        why; publishers whose messages cannot arrive."""
+        self.inputs.check_publishers()
         waited = 0.0 if self.waiting_since is None else time.monotonic() - self.waiting_since
         problems = []
         if waited > WAIT_WARNING:

@@ -51,7 +51,14 @@ from freegait_msgs.contract import (
     TAKE_ALL_QOS,
 )
 from freegait_msgs.msg import Experience, LegStates, RuleSet
-from freegait_msgs.node_main import QUIET, InputGuard, declare_parameters, diagnostics, run_node
+from freegait_msgs.node_main import (
+    QUIET,
+    QUIET_SUBSCRIPTION,
+    InputGuard,
+    declare_parameters,
+    diagnostics,
+    run_node,
+)
 from freegait_msgs.params import param
 from freegait_msgs.robot import up_mask
 
@@ -111,8 +118,14 @@ class Stream:
         self.next_last_second: int | None = None  # self.next a second ago
         self.lost = 0  # slices never received (dropped beyond the experience's history)
         self.held = 0  # slices the robot held (nothing executed: nothing to learn)
-        node.create_subscription(Experience, self.topic, self.on_experience, EXPERIENCE_QOS)
-        node.create_subscription(LegStates, self.states_topic, self.on_states, TAKE_ALL_QOS)
+        node.create_subscription(
+            Experience, self.topic, self.on_experience, EXPERIENCE_QOS,
+            event_callbacks=QUIET_SUBSCRIPTION,
+        )  # fmt: skip
+        node.create_subscription(
+            LegStates, self.states_topic, self.on_states, TAKE_ALL_QOS,
+            event_callbacks=QUIET_SUBSCRIPTION,
+        )  # fmt: skip
 
     @property
     def taken(self) -> int:
@@ -371,8 +384,10 @@ class LearnerNode(Node):
     def every_second(self) -> None:
         """1 Hz: restarts that waited for their old robot to go; a snapshot when no slice passed
         for a second (a gait node that lost track of the rules, by a lost or a foreign message,
-        gets back in step: in lockstep nothing else would reach it); diagnostics."""
+        gets back in step: in lockstep nothing else would reach it); publishers whose messages
+        cannot arrive; diagnostics."""
         idle = [stream.every_second() for stream in self.streams]
+        self.inputs.check_publishers()
         if all(idle) and self.streams[0].next is not None:
             self.publish_snapshot(self.streams[0])
         self.publish_diagnostics()

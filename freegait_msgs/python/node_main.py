@@ -14,9 +14,10 @@ from collections.abc import Callable, Iterator
 import rclpy
 from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue
 from rcl_interfaces.msg import ParameterDescriptor
-from rclpy.event_handler import PublisherEventCallbacks
+from rclpy.event_handler import PublisherEventCallbacks, SubscriptionEventCallbacks
 from rclpy.executors import ExternalShutdownException
 from rclpy.node import Node
+from rclpy.qos import QoSCompatibility, qos_check_compatible
 from rclpy.signals import SignalHandlerOptions, get_current_signal_handlers_options
 
 from freegait_msgs.startup import StopSignals
@@ -27,6 +28,11 @@ publisher two by default (a warning when a subscriber with an incompatible QoS o
 and the executor polls every handler each time it wakes, once a slice or more: the sim node's
 seven publishers had fourteen. The subscriber that is incompatible reports it on its own side
 (rclpy and rclcpp warn there too)."""
+QUIET_SUBSCRIPTION = SubscriptionEventCallbacks(use_default_callbacks=False)
+"""``event_callbacks`` of the graph nodes' subscriptions: no QoS event handlers either (rclpy
+gives each subscription two, a warning for a publisher of incompatible QoS or type, polled as the
+publishers' were: 25 to 40 us of each wake-up of the sim, gait and learner nodes, which wake
+once or twice a slice). ``InputGuard.check_publishers`` warns of the same, once a second."""
 
 
 def declare_parameters(node: Node, cls):
@@ -69,9 +75,10 @@ class InputGuard:
     """At most one warning per topic in this time [s]."""
 
     def __init__(self, node: Node) -> None:
-        self.logger = node.get_logger()
+        self.node, self.logger = node, node.get_logger()
         self.counts: dict[str, int] = {}
         self._warned: dict[str, float] = {}  # topic -> when its last warning went out
+        self._checked: set[tuple[str, bytes]] = set()  # (topic, publisher gid) checked
 
     def drop(self, topic: str, reason: str) -> None:
         key = f"dropped {topic}"
@@ -87,6 +94,31 @@ class InputGuard:
             return True
         self.drop(topic, reason)
         return False
+
+    def check_publishers(self) -> None:
+        """Warn of each publisher, on a topic the node subscribes to, whose messages cannot
+        arrive: its QoS incompatible with the subscription's, or another type (what rclpy's
+        default QoS event handlers warn of, here from the node's 1 Hz timer: its subscriptions
+        have none, ``QUIET_SUBSCRIPTION``); once each, counted as ``incompatible <topic>``."""
+        for sub in self.node.subscriptions:
+            ours = f"{sub.msg_type.__module__.split('.')[0]}/msg/{sub.msg_type.__name__}"
+            for info in self.node.get_publishers_info_by_topic(sub.topic_name):
+                key = (sub.topic_name, bytes(info.endpoint_gid))
+                if key in self._checked:
+                    continue
+                self._checked.add(key)
+                if info.topic_type != ours:
+                    reason = f"type {info.topic_type}, not {ours}"
+                else:
+                    compatible, why = qos_check_compatible(info.qos_profile, sub.qos_profile)
+                    reason = why if compatible == QoSCompatibility.ERROR else None
+                if reason:
+                    name = f"incompatible {sub.topic_name}"
+                    self.counts[name] = self.counts.get(name, 0) + 1
+                    self.logger.warn(
+                        f"publisher {info.node_namespace.rstrip('/')}/{info.node_name} on "
+                        f"{sub.topic_name}: {reason}; none of its messages will arrive"
+                    )
 
 
 @contextlib.contextmanager

@@ -43,6 +43,7 @@ from freegait_msgs.description import DescriptionError, JointStates, Legs, urdf_
 from freegait_msgs.msg import Experience, LegStates, Reward, StepCommand
 from freegait_msgs.node_main import (
     QUIET,
+    QUIET_SUBSCRIPTION,
     InputGuard,
     declare_parameters,
     diagnostics,
@@ -140,9 +141,14 @@ class RobotNode(Node):
                 String, ROBOT_DESCRIPTION, LATCHED_QOS, event_callbacks=QUIET
             )
             self.pub_description.publish(String(data=description))
-        self.create_subscription(StepCommand, STEP_COMMAND, self.on_step_command, COMMAND_QOS)
+        self.create_subscription(
+            StepCommand, STEP_COMMAND, self.on_step_command, COMMAND_QOS,
+            event_callbacks=QUIET_SUBSCRIPTION,
+        )  # fmt: skip
         twist = TwistStamped if config.cmd_vel_stamped else Twist
-        self.create_subscription(twist, CMD_VEL, self.on_cmd_vel, COMMAND_QOS)
+        self.create_subscription(
+            twist, CMD_VEL, self.on_cmd_vel, COMMAND_QOS, event_callbacks=QUIET_SUBSCRIPTION
+        )
         if config.mode == "realtime":
             self.create_timer(config.slice_period, self.on_slice_timer)
         self.create_timer(1.0, self.every_second)
@@ -243,11 +249,13 @@ class RobotNode(Node):
     def every_second(self) -> None:
         """1 Hz: in lockstep, the leg states again when no command came for their slice for a
         second (a state or a command lost on the way, e.g. pushed out by a flood from another
-        publisher, would otherwise stop the robot for good); the diagnostics."""
+        publisher, would otherwise stop the robot for good); publishers whose messages cannot
+        arrive; the diagnostics."""
         current = self.states_msg.slice
         if self.config.mode == "lockstep" and current == self.slice_a_second_ago:
             self.pub_states.publish(self.states_msg)
         self.slice_a_second_ago = current
+        self.inputs.check_publishers()
         self.publish_diagnostics()
 
     def publish_diagnostics(self) -> None:
