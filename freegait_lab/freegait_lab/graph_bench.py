@@ -70,7 +70,7 @@ from freegait_msgs.contract import (
     TAKE_ALL_QOS,
 )
 from freegait_msgs.msg import LegStates, Reward, RuleSet, StepCommand
-from freegait_msgs.node_main import stop_on_signal
+from freegait_msgs.node_main import QUIET, QUIET_SUBSCRIPTION, stop_on_signal
 
 CONFIG = Path(get_package_share_directory("freegait_gait")) / "config"
 SLICE_DEADLINE = 60.0
@@ -84,13 +84,17 @@ def _seconds(stamp) -> float:
 
 
 class Ping(Node):
-    """The robot's side of the bare round trip: leg states out, a step command back, next."""
+    """The robot's side of the bare round trip: leg states out, a step command back, next. Its
+    publisher and subscription have no QoS event handlers, as the graph nodes' have none."""
 
     def __init__(self, **kwargs) -> None:
         super().__init__("bench_ping", **kwargs)
         self.trips = 0
-        self.pub = self.create_publisher(LegStates, LEG_STATES, LATCHED_QOS)
-        self.create_subscription(StepCommand, STEP_COMMAND, self.on_command, COMMAND_QOS)
+        self.pub = self.create_publisher(LegStates, LEG_STATES, LATCHED_QOS, event_callbacks=QUIET)
+        self.create_subscription(
+            StepCommand, STEP_COMMAND, self.on_command, COMMAND_QOS,
+            event_callbacks=QUIET_SUBSCRIPTION,
+        )  # fmt: skip
 
     def on_command(self, msg: StepCommand) -> None:
         if msg.slice == self.trips:
@@ -103,8 +107,12 @@ class Pong(Node):
 
     def __init__(self, **kwargs) -> None:
         super().__init__("bench_pong", **kwargs)
-        self.pub = self.create_publisher(StepCommand, STEP_COMMAND, HISTORY_QOS)
-        self.create_subscription(LegStates, LEG_STATES, self.on_states, TAKE_ALL_QOS)
+        self.pub = self.create_publisher(
+            StepCommand, STEP_COMMAND, HISTORY_QOS, event_callbacks=QUIET
+        )
+        self.create_subscription(
+            LegStates, LEG_STATES, self.on_states, TAKE_ALL_QOS, event_callbacks=QUIET_SUBSCRIPTION
+        )
 
     def on_states(self, msg: LegStates) -> None:
         self.pub.publish(StepCommand(slice=msg.slice))
