@@ -46,8 +46,14 @@ if [ "$(cat "$stamps/pip" 2>/dev/null)" != "$want" ]; then
   fi
   pip_args=()
   for r in "${reqs[@]}"; do pip_args+=(-r "$r"); done
-  "$venv/bin/python" -m pip install --quiet --disable-pip-version-check "${pip_args[@]}"
+  # The files pin every package a venv of them holds (pip freeze), so pip's resolver has nothing
+  # to find and is left out (--no-deps: 15 s instead of 35 s for the wheels path here).
+  "$venv/bin/python" -m pip install --quiet --disable-pip-version-check --no-deps "${pip_args[@]}"
   if [ "$mode" = wheels ]; then
+    # A pin changed without the packages it needs fails here, not at an import (the venv holds
+    # only the pins; a system's site-packages are not ours to check).
+    broken="$("$venv/bin/python" -m pip check --disable-pip-version-check)" \
+      || { echo "$broken" >&2; echo "freegait setup: the pinned packages are incomplete" >&2; exit 1; }
     # The ROS wheels were built in a manylinux container: the CMake export files of every
     # interface package recorded that machine's Python and numpy include directories
     # (/opt/python/cp311-cp311/...). CMake refuses targets whose include directories do not exist,
