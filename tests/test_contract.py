@@ -11,16 +11,11 @@ from freegait_driver.node import DriverNode
 from freegait_gait.node import GaitNode
 from freegait_learner.node import LearnerNode
 from freegait_msgs import contract
+from freegait_msgs.contract import type_name
 from freegait_sim.node import SimNode
 
 BUILT_IN = {"/rosout", "/parameter_events"}
 """Topics every rclpy node has."""
-
-
-def type_name(cls) -> str:
-    """A message or service class -> 'package/msg/Name'."""
-    package, kind = cls.__module__.split(".")[:2]
-    return f"{package}/{kind}/{cls.__name__}"
 
 
 def endpoints(node, entities) -> dict[str, tuple[str, object]]:

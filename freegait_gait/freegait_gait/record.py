@@ -51,11 +51,6 @@ RECORD_DEPTH = 1000
 enough that a recorder running behind loses nothing (the contract keeps 1 leg state)."""
 
 
-def ros_type_name(msg_class) -> str:
-    """``freegait_msgs.msg.LegStates`` -> ``freegait_msgs/msg/LegStates``."""
-    return f"{msg_class.__module__.split('.')[0]}/msg/{msg_class.__name__}"
-
-
 def typestore():
     """Jazzy's standard types plus the freegait messages, parsed from the installed .msg files."""
     store = get_typestore(Stores.ROS2_JAZZY)
@@ -78,7 +73,7 @@ class Recorder(Node):
         for topic in topics:
             msg_class, qos = TOPICS[topic]
             name = self.resolve_topic_name(topic)
-            connection = writer.add_connection(name, ros_type_name(msg_class), typestore=store)
+            connection = writer.add_connection(name, contract.type_name(msg_class), typestore=store)
             qos = QoSProfile(
                 depth=RECORD_DEPTH, reliability=qos.reliability, durability=qos.durability
             )

@@ -1,10 +1,18 @@
-"""The topic contract of the freegait graph (SPEC §4): topic names and QoS profiles.
+"""The topic contract of the freegait graph (SPEC §4): topic names, QoS profiles, type names.
 
 Every node, the tests and a future hardware driver take them from here, so the contract is written
 once. Names are relative, so namespaces and remaps work.
 """
 
 from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy
+
+
+def type_name(cls) -> str:
+    """A message or service class -> its ROS name: ``freegait_msgs.msg.LegStates`` ->
+    ``freegait_msgs/msg/LegStates`` (as the graph, rosbag2 and ``ros2 topic`` spell it)."""
+    package, kind = cls.__module__.split(".")[:2]
+    return f"{package}/{kind}/{cls.__name__}"
+
 
 CMD_VEL = "cmd_vel"
 LEG_STATES = "freegait/leg_states"

@@ -20,6 +20,7 @@ from rclpy.node import Node
 from rclpy.qos import QoSCompatibility, qos_check_compatible
 from rclpy.signals import SignalHandlerOptions, get_current_signal_handlers_options
 
+from freegait_msgs.contract import type_name
 from freegait_msgs.startup import StopSignals
 
 QUIET = PublisherEventCallbacks(use_default_callbacks=False)
@@ -101,7 +102,7 @@ class InputGuard:
         default QoS event handlers warn of, here from the node's 1 Hz timer: its subscriptions
         have none, ``QUIET_SUBSCRIPTION``); once each, counted as ``incompatible <topic>``."""
         for sub in self.node.subscriptions:
-            ours = f"{sub.msg_type.__module__.split('.')[0]}/msg/{sub.msg_type.__name__}"
+            ours = type_name(sub.msg_type)
             for info in self.node.get_publishers_info_by_topic(sub.topic_name):
                 key = (sub.topic_name, bytes(info.endpoint_gid))
                 if key in self._checked:
