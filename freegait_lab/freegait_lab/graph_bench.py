@@ -49,7 +49,7 @@ import rclpy
 from ament_index_python.packages import get_package_prefix, get_package_share_directory
 from diagnostic_msgs.msg import DiagnosticArray
 from rclpy.context import Context
-from rclpy.executors import SingleThreadedExecutor
+from rclpy.experimental import EventsExecutor
 from rclpy.node import Node
 from rclpy.qos import QoSProfile
 
@@ -70,7 +70,7 @@ from freegait_msgs.contract import (
     TAKE_ALL_QOS,
 )
 from freegait_msgs.msg import LegStates, Reward, RuleSet, StepCommand
-from freegait_msgs.node_main import QUIET, QUIET_SUBSCRIPTION, stop_on_signal
+from freegait_msgs.node_main import QUIET, QUIET_SUBSCRIPTION, run_node
 
 CONFIG = Path(get_package_share_directory("freegait_gait")) / "config"
 SLICE_DEADLINE = 60.0
@@ -218,7 +218,7 @@ class Session:
         self.domain = domain
         self.context = Context()
         rclpy.init(context=self.context, domain_id=domain)
-        self.executor = SingleThreadedExecutor(context=self.context)
+        self.executor = EventsExecutor(context=self.context)  # the nodes' (node_main.spin)
 
     def add(self, cls) -> Node:
         node = cls(context=self.context)
@@ -538,11 +538,8 @@ def main(argv: list[str] | None = None) -> int:
                         help="a parameter file layered on every graph (repeatable)")  # fmt: skip
     parser.add_argument("--pong", action="store_true", help=argparse.SUPPRESS)
     args = parser.parse_args(argv)
-    if args.pong:  # the baseline's second process
-        with stop_on_signal():
-            rclpy.init()
-            rclpy.spin(Pong())
-        return 0
+    if args.pong:  # the baseline's second process, spun as the nodes are
+        return run_node(Pong, "bench_pong")
     args.out.parent.mkdir(parents=True, exist_ok=True)
     if args.fleet:
         marks = [args.learned * q // 4 for q in (1, 2, 3, 4)]

@@ -16,6 +16,7 @@ from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue
 from rcl_interfaces.msg import ParameterDescriptor
 from rclpy.event_handler import PublisherEventCallbacks, SubscriptionEventCallbacks
 from rclpy.executors import ExternalShutdownException
+from rclpy.experimental import EventsExecutor
 from rclpy.node import Node
 from rclpy.qos import QoSCompatibility, qos_check_compatible
 from rclpy.signals import SignalHandlerOptions, get_current_signal_handlers_options
@@ -26,14 +27,60 @@ from freegait_msgs.startup import StopSignals
 QUIET = PublisherEventCallbacks(use_default_callbacks=False)
 """``event_callbacks`` of the graph nodes' publishers: no QoS event handlers. rclpy gives each
 publisher two by default (a warning when a subscriber with an incompatible QoS or type appears),
-and the executor polls every handler each time it wakes, once a slice or more: the sim node's
-seven publishers had fourteen. The subscriber that is incompatible reports it on its own side
-(rclpy and rclcpp warn there too)."""
+and a ``SingleThreadedExecutor`` (a test's or a tool's that spins a graph node) polls every
+handler each time it wakes, once a slice or more: the sim node's seven publishers had fourteen.
+The subscriber that is incompatible reports it on its own side (rclpy and rclcpp warn there
+too)."""
 QUIET_SUBSCRIPTION = SubscriptionEventCallbacks(use_default_callbacks=False)
 """``event_callbacks`` of the graph nodes' subscriptions: no QoS event handlers either (rclpy
 gives each subscription two, a warning for a publisher of incompatible QoS or type, polled as the
-publishers' were: 25 to 40 us of each wake-up of the sim, gait and learner nodes, which wake
-once or twice a slice). ``InputGuard.check_publishers`` warns of the same, once a second."""
+publishers' are: 25 to 40 us of each wake-up of the sim, gait and learner nodes under a
+``SingleThreadedExecutor``, which wakes them once or twice a slice; ``spin``'s executor polls
+none). ``InputGuard.check_publishers`` warns of the same, once a second, and counts it."""
+
+
+SPIN_WAIT = 0.1
+"""Longest ``spin`` waits for an event before it looks for a stop signal again [s]."""
+
+
+def spin(node: Node, stopped: list[int]) -> None:
+    """Run ``node``'s callbacks until a stop signal is in ``stopped`` (``stop_on_signal``'s list)
+    or its context shuts down; an exception raised by a callback ends it and is raised here, as
+    by ``rclpy.spin``.
+
+    With rclpy's ``EventsExecutor`` (Jazzy, ``rclpy.experimental``): the middleware's events queue
+    the callbacks in C++, where the ``SingleThreadedExecutor`` builds a wait set of every entity in
+    Python at each wake-up; the graphs run half again to twice as many slices a second with it
+    (docs/robot-system.md, "How fast the graph runs in lockstep"). One event at a time: its
+    ``spin()`` in rclpy 7.1.6 runs no callback and ignores a shutdown. It logs an exception that
+    leaves a callback as a fatal error with its trace before raising it, so the node's
+    subscription and timer callbacks (all made in its constructor) hand theirs over instead: a
+    robot that had to stop says ``stopped: <reason>`` alone (``run_node``). It ignores callback
+    groups; the nodes have one each, the default."""
+    failed: list[BaseException] = []
+    for entity in (*node.subscriptions, *node.timers):
+        entity.callback = _handing_over(entity.callback, failed)
+    executor = EventsExecutor(context=node.context)
+    executor.add_node(node)
+    try:
+        while not stopped and not failed and node.context.ok():
+            executor.spin_once(timeout_sec=SPIN_WAIT)
+        if failed:
+            raise failed[0]
+    finally:
+        executor.shutdown()
+
+
+def _handing_over(callback: Callable, failed: list[BaseException]) -> Callable:
+    """``callback``, with what it raises put in ``failed`` (for ``spin`` to raise)."""
+
+    def call(*args):
+        try:
+            return callback(*args)
+        except BaseException as exc:
+            failed.append(exc)
+
+    return call
 
 
 def declare_parameters(node: Node, cls):
@@ -136,8 +183,8 @@ def stop_on_signal(interrupt: bool = True) -> Iterator[list[int]]:
     failure: a message being taken (pybind11 reports the interrupt as "Unable to convert call
     argument"), a publish from a callback that was running ("publisher's context is invalid").
     When it ends after a stop signal, more of them are ignored: the process is stopping.
-    ``interrupt`` False: the signals are only recorded (``run_node``: rclpy's handler stops the
-    spin).
+    ``interrupt`` False: the signals are only recorded (``run_node``: its ``spin`` ends at the
+    next callback's end).
     """
     stops = StopSignals(interrupt)
     try:
@@ -222,14 +269,17 @@ def run_node(
     as ``cannot start: <reason>`` and gives exit code 1; a ``stop_errors`` one raised while it runs
     (a robot that had to stop) as ``stopped: <reason>``, exit code 1.
 
-    A stop signal raises nothing here: rclpy's own handler (installed by ``rclpy.init``) shuts
-    the context down, and the spin ends between callbacks. A KeyboardInterrupt raised wherever the
-    signal lands could leave rclpy's objects half built (a ``Task`` interrupted in its
-    ``__init__``, whose ``__del__`` then printed a traceback). A signal that came before rclpy's
-    handler was in ends the node before it is built.
+    A stop signal raises nothing here and shuts nothing down while a callback runs: it is
+    recorded, and ``spin`` ends when the callback under way has ended (within ``SPIN_WAIT`` when
+    none is); the teardown follows. So no callback finds its context gone in the middle (rclpy's
+    own handler, not installed here, shuts the context down the moment the signal lands: the
+    callback's next publish fails, which the ``EventsExecutor`` would log as a fatal error before
+    the stop). A KeyboardInterrupt raised wherever the signal lands could leave rclpy's objects
+    half built (a ``Task`` interrupted in its ``__init__``, whose ``__del__`` then printed a
+    traceback). A signal that came before ``rclpy.init`` ends the node before it is built.
     """
     with stop_on_signal(interrupt=False) as received:
-        rclpy.init(args=args)
+        rclpy.init(args=args, signal_handler_options=SignalHandlerOptions.NO)
         if received:
             rclpy.try_shutdown()
             return 0
@@ -240,7 +290,7 @@ def run_node(
             rclpy.try_shutdown()
             return 1
         try:
-            rclpy.spin(node)
+            spin(node, received)
         except stop_errors as exc:
             rclpy.logging.get_logger(name).fatal(f"stopped: {exc}")
             return 1

@@ -29,9 +29,8 @@ class StopSignals:
     Not inside a finalizer: a signal handled while a ``__del__`` runs (rclpy's futures have one)
     would be printed as "Exception ignored in ..." and lost. There it raises nothing; rclpy's own
     handler, which runs first once ``rclpy.init`` has installed it, has shut the context down, so
-    the spin ends all the same. With ``interrupt`` False no signal raises: a spinning node is
-    stopped by rclpy's handler alone, which shuts the context down and wakes the executor, at a
-    point between callbacks.
+    the spin ends all the same. With ``interrupt`` False no signal raises: a spinning node's loop
+    finds the signal recorded and ends between callbacks (``freegait_msgs.node_main.spin``).
     """
 
     def __init__(self, interrupt: bool = True) -> None:
