@@ -181,8 +181,8 @@ class Ros2ControlJoints(Joints):
             raise
 
     def _spin(self) -> None:
-        """The joints' node's callbacks, until ``close`` or the context's shutdown (a stop
-        signal)."""
+        """The joints' node's callbacks, until ``close`` or the context's shutdown (the driver
+        node's teardown)."""
         context = self.node.context
         try:
             while not self._stop.is_set() and context.ok():

@@ -50,7 +50,7 @@ def spin(node: Node, stopped: list[int]) -> None:
 
     With rclpy's ``EventsExecutor`` (Jazzy, ``rclpy.experimental``): the middleware's events queue
     the callbacks in C++, where the ``SingleThreadedExecutor`` builds a wait set of every entity in
-    Python at each wake-up; the graphs run half again to twice as many slices a second with it
+    Python at each wake-up: a node takes less CPU a slice with it, up to a third less
     (docs/robot-system.md, "How fast the graph runs in lockstep"). One event at a time: its
     ``spin()`` in rclpy 7.1.6 runs no callback and ignores a shutdown. It logs an exception that
     leaves a callback as a fatal error with its trace before raising it, so the node's
