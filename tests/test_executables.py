@@ -192,9 +192,10 @@ def test_the_learning_graph_as_launched_walks_above_ccn_once_it_consolidates(gra
 
 def test_recorder_process_keeps_every_slice_of_the_learning_graph(domain_id, tmp_path):
     # main.sh's recording: the graph and the recorder as processes. The recorder falls behind
-    # now and then; it must still keep every message of a slice (leg states are latched, depth 1;
-    # rewards keep a history of 100, so a late recorder gets rewards of slices before its first
-    # leg states).
+    # now and then; it must still keep every slice: its reward (a history of 100, so a late
+    # recorder gets rewards of slices before its first leg states) and its experience (1000),
+    # which holds its leg states. The leg states topic keeps only the latest: a recorder behind
+    # on a loaded machine may miss some there (MAY_MISS), never a slice.
     launcher = start_graph(
         CONFIG / "graph_learning.yaml", CONFIG / "experiment.yaml", domain=domain_id
     )
@@ -214,8 +215,9 @@ def test_recorder_process_keeps_every_slice_of_the_learning_graph(domain_id, tmp
     s = summarize(bag)
     first, last = s["slices"][0], s["slices"][-1]
     assert s["slices"] == list(range(first, first + 500))
-    assert set(range(s["states"][0], last + 1)) <= set(s["states"])
-    assert s["states"][0] - first <= 100  # at most the reward history's 100
+    # every slice's experience: the last one's comes after the reward that ended the recording
+    assert set(range(first, last)) <= set(s["experience"])
+    assert s["states"] and s["states"][0] - first <= 100  # at most the reward history's 100
 
 
 def test_learning_graph_as_processes_walks_in_realtime(graph, tmp_path):

@@ -168,8 +168,10 @@ def test_the_driver_refuses_a_robot_it_cannot_drive_with_the_reason(graph, state
     pub = fake.create_publisher(JointState, "joint_states", COMMAND_QOS)
     msg = JointState(name=states or [], position=[0.1] * len(states or []))
     fake.create_timer(0.01, lambda: states and pub.publish(msg))
+    # where joint states come, time for DDS discovery on a loaded machine (1 to 3 s) to find them
+    timeout = "3.0" if states is None else "6.0"
     proc = driver(graph.domain, "-p", f"robot_description:={urdf_path()}",
-                  "-p", "start_timeout:=3.0", *params)  # fmt: skip
+                  "-p", f"start_timeout:={timeout}", *params)  # fmt: skip
     graph.spin_until(lambda: proc.poll() is not None, timeout=60)
     out = ended(proc, 10)
     assert proc.returncode == 1 and "cannot start" in out and reason in out, out

@@ -121,11 +121,13 @@ def main(argv: list[str] | None = None) -> int:
 
 def summarize(path: str | Path) -> dict:
     """Read a recorded bag back (rosbags): message counts per topic, the slices whose leg states
-    it holds, each rewarded slice's advance [m] and whether a rear border cut it, the CCN the
-    gait saw in each slice, their total advance and the last odometry position."""
+    it holds and those whose experience it holds, each rewarded slice's advance [m] and whether a
+    rear border cut it, the CCN the gait saw in each slice, their total advance and the last
+    odometry position."""
     store = typestore()
     counts: dict[str, int] = {}
     states: set[int] = set()
+    experience: set[int] = set()
     rewards: dict[int, float] = {}
     blocked: set[int] = set()
     ccn: dict[int, int] = {}
@@ -135,6 +137,8 @@ def summarize(path: str | Path) -> dict:
             counts[connection.topic] = counts.get(connection.topic, 0) + 1
             if connection.msgtype == "freegait_msgs/msg/LegStates":
                 states.add(int(store.deserialize_cdr(data, connection.msgtype).slice))
+            elif connection.msgtype == "freegait_msgs/msg/Experience":
+                experience.add(int(store.deserialize_cdr(data, connection.msgtype).slice))
             elif connection.msgtype == "freegait_msgs/msg/Reward":
                 msg = store.deserialize_cdr(data, connection.msgtype)
                 rewards[int(msg.slice)] = float(msg.advance)
@@ -148,6 +152,7 @@ def summarize(path: str | Path) -> dict:
     return {
         "counts": counts,
         "states": sorted(states),
+        "experience": sorted(experience),
         "slices": sorted(rewards),
         "rewards": rewards,
         "blocked": sorted(blocked),
