@@ -195,6 +195,8 @@ def test_stale_joint_states_stop_the_robot_with_the_reason(graph):
         ended(body, 30)
     assert proc.returncode == 1, out
     assert "stopped: no joint state for 0.5 s: stale, the robot is stopped" in out
+    # the reason alone: not the executor's report of the callback's exception, with its stack
+    assert "Error occurred" not in out and "Exception in" not in out, out
     assert 1 not in watch.rewards  # the slice it was in never ended on stale data
 
 
