@@ -16,6 +16,9 @@
   <exec_depend>rclpy</exec_depend>
   <exec_depend>freegait_msgs</exec_depend>
   <exec_depend>freegait_sim</exec_depend>
+  <exec_depend>controller_manager_msgs</exec_depend>
+  <exec_depend>lifecycle_msgs</exec_depend>
+  <exec_depend>rcl_interfaces</exec_depend>
   <exec_depend>python3-numpy</exec_depend>
   <!-- MuJoCo's Python bindings (PyPI mujoco-core; no rosdep key) -->
 

@@ -26,6 +26,7 @@ setup(
             "driver_node = freegait_driver.start:driver_node",
             "mjcf = freegait_driver.mjcf:main",
             "ros2_control_body = freegait_driver.start:ros2_control_body",
+            "calibrate_contact = freegait_driver.start:calibrate_contact",
         ],
         # hardware implementations, by name (the driver node's `hardware` parameter)
         "freegait_driver.hardware": [

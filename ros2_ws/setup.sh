@@ -73,13 +73,16 @@ fi
 # shellcheck source=env.sh
 source "$ws/env.sh"
 
-# tf2_msgs is not published on PyPI; a system ROS 2 has it. Our vendored copy (only TFMessage,
-# identical definition, so identical on the wire) is built only where it is missing.
+# tf2_msgs and ros2_control's controller_manager_msgs are not published on PyPI; a system ROS 2
+# (with ros2_control) has them. Our vendored copies (the subsets freegait uses, identical
+# definitions, so identical on the wire) are built only where they are missing.
 paths=("$top"/freegait_msgs "$top"/freegait_sim "$top"/freegait_gait "$top"/freegait_learner
   "$top"/freegait_driver "$top"/freegait_lab)
-if ! python -c "import tf2_msgs.msg" 2>/dev/null || [ -d "$ws/install/tf2_msgs" ]; then
-  paths+=("$ws/vendor/tf2_msgs")
-fi
+for vendored in tf2_msgs controller_manager_msgs; do
+  if ! python -c "import $vendored.msg" 2>/dev/null || [ -d "$ws/install/$vendored" ]; then
+    paths+=("$ws/vendor/$vendored")
+  fi
+done
 
 want="$(find "${paths[@]}" -type f -not -path '*/__pycache__/*' -print0 | sort -z \
   | xargs -0 sha256sum | sha256sum | cut -d' ' -f1) ${paths[*]}"

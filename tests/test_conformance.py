@@ -53,18 +53,21 @@ def test_the_robot_nodes_pass_the_suite(domain_id, package, executable, params):
 
 
 @pytest.mark.parametrize(
-    "controller",
-    [["-p", "controller:=forward_command_controller"],
-     ["-p", "controller:=joint_trajectory_controller", "-p", "trajectory:=motion"]],
-    ids=["forward_command_controller", "joint_trajectory_controller"],
+    ("robot", "controller"),
+    [([], []),
+     (["-p", "active_controllers:=joint_state_broadcaster,position_trajectory_controller",
+       "-p", "efforts:=absent"],
+      ["-p", "controller_name:=position_trajectory_controller", "-p", "trajectory:=motion"])],
+    ids=["forward_command_controller", "joint_trajectory_controller, no efforts"],
 )  # fmt: skip
-def test_the_driver_on_ros2_control_passes_the_suite_against_the_stand_in(domain_id, controller):
-    # the MuJoCo body behind ros2_control's topics (four times as fast as realtime), the driver
-    # driving it through them: its description from robot_description, its legs from
-    # joint_states, its commands to the position controller's topic
+def test_the_driver_on_ros2_control_passes_the_suite_against_the_stand_in(domain_id, robot,
+                                                                          controller):  # fmt: skip
+    # the MuJoCo body behind ros2_control (four times as fast as realtime; its controller
+    # manager, with one position controller active), the driver driving it: its description
+    # from robot_description, its legs from joint_states, its commands to that controller
     ns = ["-r", "__ns:=/robot1"]
     body = start("freegait_driver", "ros2_control_body", "--ros-args", *ns,
-                 "-p", "realtime_factor:=4.0", domain=domain_id)  # fmt: skip
+                 "-p", "realtime_factor:=4.0", *robot, domain=domain_id)  # fmt: skip
     try:
         driver = start("freegait_driver", "driver_node", "--ros-args", *ns,
                        "-p", "hardware:=ros2_control", *controller, domain=domain_id)  # fmt: skip

@@ -61,25 +61,27 @@
     contact_memory: 0.05
     # Where a robot has no foot sensors: a landing foot has found the ground once the vertical force its joints' measured efforts imply exceeds this [N] (a foot of the standing freegait hexapod carries about 3 N; docs/hardware.md, "Without foot contact sensors").
     contact_load: 0.5
+    # How a foot is found on the ground: sensors (the robot's foot sensors); effort (the vertical force its joints' efforts imply, above contact_load); position (its joints' positions alone: at rest, the foot stands above where its targets put it by more than contact_deflection, its servos giving way under load); auto: sensors where the robot has them, else effort where its efforts carry information (finite, not constant), else position (docs/hardware.md).
+    contact: auto
+    # contact position: a landing foot at rest standing this far above where its joints' targets put it carries load [m] (the MuJoCo body's loaded feet stand 0.10 to 0.43 mm above their targets, a lifted one 0.05 mm below; calibrate_contact measures a robot's).
+    contact_deflection: 0.00005
     # Carry each standing foot's centre by how far its sphere rolls over the floor, so that the body goes where the plan takes it (our choice; off: the plan's points are the centres, and the MuJoCo body walks 5 % further than planned; docs/hardware.md).
     rolling: true
     # Period of the legs' control (new joint targets from the inverse kinematics) and of the measurements [s] (a servo bus's 100 Hz; a ros2_control robot: its controller manager's update period).
     control_period: 0.01
-    # The position controller: forward_command_controller (Float64MultiArray on <controller_name>/commands) or joint_trajectory_controller (JointTrajectory on <controller_name>/joint_trajectory).
-    controller: forward_command_controller
-    # The controller's name in the controller manager: its topics.
+    # The controller manager's node (relative: in the driver's namespace), whose list_controllers and activity tell the controller's type and state.
+    controller_manager: controller_manager
+    # The position controller in the controller manager, a forward_command_controller or a joint_trajectory_controller (its type, from the manager, says which): its node (its joints parameter) and its topics.
     controller_name: position_controller
     # joint_trajectory_controller: step, one trajectory of one point per control step; motion, one trajectory of every control step's point per motion (docs/hardware.md measures which keeps the slice's timing).
     trajectory: step
-    # The controller's joint order, comma-separated (forward_command_controller's joints parameter); empty: leg1_coxa, leg1_femur, leg1_tibia, leg2_coxa, ... (the description's convention).
-    joints: ""
     # Where joint_state_broadcaster publishes the joints (sensor_msgs/JointState).
     joint_states_topic: joint_states
-    # Per-foot contact sensors (std_msgs/Bool, true: the foot carries load), the topic's name with {leg} for the leg, e.g. leg{leg}/contact; empty: contact from the tibias' efforts (contact_load).
+    # Per-foot contact sensors (std_msgs/Bool, true: the foot carries load), the topic's name with {leg} for the leg, e.g. leg{leg}/contact; empty: none (contact from the joints: contact).
     contact_topics: ""
-    # Joint states older than this while driving stop the robot [s] (ten control periods).
-    state_timeout: 0.1
-    # How long the driver waits at start for the robot description, the joint states and the controller [s].
+    # No fresh joint state (finite, newer by its stamp) for this long while driving stops the robot for good [s]; a shorter gap holds it (no new target) until fresh ones come.
+    state_timeout: 1.0
+    # How long the driver waits at start for the robot description, finite joint states and the controller, active [s].
     start_timeout: 10.0
     # After a motion, a joint further than this from its last target means the controller does not follow its commands: the robot is stopped [rad] (a landing foot pressing on the floor lags its target by up to 0.22 rad on the MuJoCo body).
     tracking_tolerance: 0.5

@@ -17,11 +17,14 @@ position command interface), and let one control period pass. ``JointHardware`` 
   through the air to their landing points, on minimum-jerk profiles (zero speed and acceleration
   at both ends, so the body starts and stops without a jolt), the stepping feet held
   ``step_height`` up at the end;
-* contact: a robot's foot sensors where it has them (``Joints.contacts``), a foot reading as on
-  the ground until ``contact_memory`` after it last carried load (so that one that unloads for a
-  moment is not read as lifted); else a foot is on the ground from the landing that found it
-  carrying load (the vertical force its joints' efforts imply, ``Legs.foot_forces``, above
-  ``contact_load``) until it is lifted;
+* contact (``contact``): a robot's foot sensors where it has them (``Joints.contacts``), a foot
+  reading as on the ground until ``contact_memory`` after it last carried load (so that one that
+  unloads for a moment is not read as lifted); else a foot is on the ground from the landing
+  that found it carrying load until it is lifted, the load sensed from its joints' efforts (the
+  vertical force they imply, ``Legs.foot_forces``, above ``contact_load``) where they carry
+  information, or else from its joints' positions alone (its servos give way under load: the
+  foot, at rest, stands more than ``contact_deflection`` above where its targets put it), what a
+  servo hexapod without effort readings knows;
 * the body's motion: the robot's localisation where it has one (``Joints.pose``), else leg
   odometry, the rigid motion that keeps the supporting feet where they stood;
 * at the start of each slice the plan is put where the body stands, with the feet that found no
@@ -50,6 +53,7 @@ LAND_TIMEOUT = 0.15
 """Longest wait, after a landing's descent, for the landing feet to carry load [s]."""
 POSTURE_TOLERANCE = 0.001
 """How far a foot may stand from the plan's first posture before the start carries it there [m]."""
+CONTACT_MODES = ("auto", "sensors", "effort", "position")
 
 
 @dataclass(frozen=True)
@@ -81,6 +85,21 @@ class JointHardwareParams(SimHardwareParams):
         'freegait hexapod carries about 3 N; docs/hardware.md, "Without foot contact '
         'sensors").',
     )
+    contact: str = param(
+        "auto",
+        "How a foot is found on the ground: sensors (the robot's foot sensors); effort (the "
+        "vertical force its joints' efforts imply, above contact_load); position (its joints' "
+        "positions alone: at rest, the foot stands above where its targets put it by more than "
+        "contact_deflection, its servos giving way under load); auto: sensors where the robot "
+        "has them, else effort where its efforts carry information (finite, not constant), "
+        "else position (docs/hardware.md).",
+    )
+    contact_deflection: float = param(
+        0.00005,
+        "contact position: a landing foot at rest standing this far above where its joints' "
+        "targets put it carries load [m] (the MuJoCo body's loaded feet stand 0.10 to 0.43 mm "
+        "above their targets, a lifted one 0.05 mm below; calibrate_contact measures a robot's).",
+    )
     rolling: bool = param(
         True,
         "Carry each standing foot's centre by how far its sphere rolls over the floor, so that "
@@ -93,6 +112,11 @@ class JointHardwareParams(SimHardwareParams):
         "measurements [s] (a servo bus's 100 Hz; a ros2_control robot: its controller "
         "manager's update period).",
     )
+
+    def __post_init__(self) -> None:
+        super().__post_init__()
+        if self.contact not in CONTACT_MODES:
+            raise ValueError(f"contact must be one of {CONTACT_MODES}, not {self.contact!r}")
 
 
 class Joints(ABC):
@@ -124,7 +148,18 @@ class Joints(ABC):
 
     def contacts(self) -> np.ndarray | None:
         """shape (6,), bool: the feet its foot sensors find carrying load now; None (the
-        default): no foot sensors (contact is then sensed from the tibias' efforts)."""
+        default): no foot sensors (contact is then sensed from the joints' efforts or positions)."""
+        return None
+
+    def effort_flaw(self) -> str | None:
+        """Why the joints' efforts carry no information about the load (a robot whose hardware
+        exports no effort state, or one that never updates it), as a sentence; None: they do.
+        By default from the last reading: none, or not finite."""
+        effort = self.read().effort
+        if effort is None:
+            return "the joint states carry no efforts"
+        if not np.all(np.isfinite(effort)):
+            return "the joint states' efforts are not finite"
         return None
 
     def pose(self) -> tuple[np.ndarray, float] | None:
@@ -203,15 +238,18 @@ class JointHardware(Hardware):
         self.workspaces = self.plan.workspaces
         self.floor = -STAND_HEIGHT + legs.foot_radius  # foot centres on the floor, body frame
         self._loaded_at = np.full(6, -math.inf)  # when each foot last carried load [s, its time]
-        self._sensors = joints.contacts() is not None
+        self.sensing = "sensors" if joints.contacts() is not None else None  # known at the end
         self._down = ~plan.observe().lifted  # without sensors: the feet on the ground
+        self._height = self._deflection = self._rise = np.zeros(6)  # contact position (_track)
         self._pose_estimate = (self.plan.position.copy(), self.plan.yaw)  # where odometry has it
         self.targets = self._planned()
         self._roll = np.zeros((6, 2))  # each foot's centre beside the plan's point (_rolled)
         self._commanded = legs.inverse(self.targets)  # the joint targets last commanded
+        self._step_target = self._commanded.ravel()  # those of the last control step
         self._take_posture()
         self.joints.begin_slice()
         self._move(SETTLE, self.targets)
+        self.sensing, self.sensing_why = self._sensing()
         self._start = self._pose()
         self._start_joints = self.joints.read().position
         self._start_feet = self.legs.forward(self._start_joints)
@@ -227,20 +265,58 @@ class JointHardware(Hardware):
         """shape (6, 3): the feet measured now (the forward kinematics of the joints)."""
         return self.legs.forward(self.joints.read().position)
 
-    def _sense(self) -> np.ndarray:
-        """shape (6,): the feet carrying load now: the foot sensors', or the vertical force the
-        joints' efforts imply above ``contact_load``."""
-        if self._sensors:
-            return self.joints.contacts()
+    def _sensing(self) -> tuple[str, str]:
+        """How contact is sensed (``contact``: auto decides from what the robot gives, after the
+        start's joint states), and why; HardwareError where the robot cannot give what
+        ``contact`` asks for."""
+        mode, flaw = self.params.contact, self.joints.effort_flaw()
+        if self.sensing == "sensors" and mode in ("auto", "sensors"):
+            return "sensors", "the robot's foot sensors"
+        if mode == "sensors":
+            raise HardwareError("contact sensors: the robot has no foot sensors (contact_topics)")
+        if mode == "effort" and flaw:
+            raise HardwareError(f"contact effort: {flaw}; set contact to position or auto")
+        if mode == "effort" or (mode == "auto" and not flaw):
+            return "effort", "the joints' efforts (they vary: measured)"
+        self._track(self.targets[:, 2])
+        return "position", f"the joints' positions ({flaw})" if flaw else "the joints' positions"
+
+    def _track(self, planned_z: np.ndarray) -> None:
+        """contact position, at every control step: each foot's height now, its rise over the
+        step and how far it stands above ``planned_z`` (shape (6,), its target's height) [m]."""
+        z = self.legs.forward(self.joints.read().position)[:, 2]
+        self._rise, self._height, self._deflection = z - self._height, z, z - planned_z
+
+    def contact_signals(self) -> dict[str, np.ndarray]:
+        """shape (6,) each: what contact is sensed from now, per foot: ``load``, the vertical
+        force the joints' efforts imply [their unit times m^-1: N for N m] (where the robot
+        gives finite efforts), and ``deflection``, how far the foot stands above where its joints'
+        targets put it [m]."""
         state = self.joints.read()
-        if state.effort is None:
-            raise HardwareError("the robot reports neither foot contacts nor joint efforts")
-        return self.legs.foot_forces(state.position, state.effort)[:, 2] > self.params.contact_load
+        target = self.legs.forward(self._step_target)[:, 2]
+        out = {"deflection": self.legs.forward(state.position)[:, 2] - target}
+        if state.effort is not None and np.all(np.isfinite(state.effort)):
+            out["load"] = self.legs.foot_forces(state.position, state.effort)[:, 2]
+        return out
+
+    def _sense(self) -> np.ndarray:
+        """shape (6,): the feet carrying load now: the foot sensors'; the vertical force the
+        joints' efforts imply above ``contact_load``; or, at rest (risen less than
+        ``contact_deflection`` in the last control step), standing more than that above their
+        targets."""
+        if self.sensing == "sensors":
+            return self.joints.contacts()
+        if self.sensing == "effort":
+            state = self.joints.read()
+            loads = self.legs.foot_forces(state.position, state.effort)[:, 2]
+            return loads > self.params.contact_load
+        bar = self.params.contact_deflection
+        return (self._deflection > bar) & (np.abs(self._rise) < bar)
 
     def _contact(self, now: float) -> np.ndarray:
         """shape (6,): the feet that read as on the ground: with sensors, those that carried load
         within ``contact_memory``; without, those landed on the ground and not lifted since."""
-        if not self._sensors:
+        if self.sensing != "sensors":
             return self._down.copy()
         return now - self._loaded_at <= self.params.contact_memory
 
@@ -268,15 +344,18 @@ class JointHardware(Hardware):
         path = start + smooth(tau[:, :, None]) * (end - start)
         if swing is not None:
             path[:, swing, 2] = self.floor + self.params.step_height * smooth(4.0 * tau)
-        angles = self.legs.inverse(path + self._rolled(path, start, end, swing, tau))
-        angles = angles.reshape(controls, -1)
+        feet = path + self._rolled(path, start, end, swing, tau)
+        angles = self.legs.inverse(feet).reshape(controls, -1)
         self.targets, self._commanded = end, angles[-1]
         self.joints.motion(angles)
-        for target in angles:
+        for target, planned in zip(angles, feet, strict=True):
             self.joints.command(target)
+            self._step_target = target
             now = self.joints.step()
-            if self._sensors:
+            if self.sensing == "sensors":
                 self._loaded_at[self._sense()] = now
+            elif self.sensing == "position":
+                self._track(planned[:, 2])
             if self.on_joints is not None:
                 self.on_joints()
 
@@ -321,6 +400,38 @@ class JointHardware(Hardware):
             self._move(self.params.slice_duration, end, legs)
             end[legs, 2] = self._planned()[legs, 2]  # down, but where the plan has a leg up
             self._move(self.params.landing_duration, end)
+
+    def calibrate(self, hold: float = 0.5) -> dict[str, tuple[np.ndarray, np.ndarray]]:
+        """Measure what contact is sensed from (``contact_signals``) on the robot standing and
+        lifting: standing on six feet for ``hold`` [s], then each tripod lifted ``step_height``
+        where it stands for ``hold`` and set down again. Per signal, shape (6,) each: every
+        foot's smallest value while on the ground (loaded: standing, or while the other tripod
+        was up) and its largest while lifted, over the control steps of the holds."""
+        steps = max(1, round(hold / self.joints.period))
+        low, high = {}, {}
+
+        def measure(lifted: np.ndarray) -> None:
+            for _ in range(steps):
+                self._move(self.joints.period, self.targets)
+                for name, value in self.contact_signals().items():
+                    low.setdefault(name, np.full(6, np.inf))
+                    high.setdefault(name, np.full(6, -np.inf))
+                    low[name][~lifted] = np.minimum(low[name], value)[~lifted]
+                    high[name][lifted] = np.maximum(high[name], value)[lifted]
+
+        standing = self.targets.copy()
+        measure(np.zeros(6, dtype=bool))
+        for tripod in TRIPODS:
+            legs = np.zeros(6, dtype=bool)
+            legs[[leg - 1 for leg in tripod]] = True
+            up = standing.copy()
+            up[legs, 2] += self.params.step_height
+            self._move(self.params.landing_duration, up)
+            self._move(SETTLE, up)
+            measure(legs)
+            self._move(self.params.landing_duration, standing)
+            self._move(SETTLE, standing)
+        return {name: (low[name], high[name]) for name in low}
 
     # -- the hardware interface ---------------------------------------------------------------
 

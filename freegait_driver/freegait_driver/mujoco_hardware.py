@@ -12,8 +12,10 @@ onto two feet and the driver stops, at 1 s (the default) every foot that should 
 has them too (``mujoco_body.floor_with_holes``).
 
 Safety is measured, not assumed (``Safety``): over each slice, every ``control_period``, the
-static stability margin of the feet that carry load, the body's tilt and height, each supporting
-foot's slip; a fall (the body touching the floor, or a tilt beyond ``fall_tilt``) is counted.
+static stability margin of the feet on the ground (those that carried load within
+``contact_memory``: a foot rocks off its load for a moment, see ``Safety``), the body's tilt and
+height, each supporting foot's slip; a fall (the body touching the floor, or a tilt beyond
+``fall_tilt``) is counted, and so are the moments on fewer than three loaded feet.
 """
 
 from __future__ import annotations
@@ -51,16 +53,26 @@ class MujocoHardwareParams(JointHardwareParams):
 @dataclass
 class Safety:
     """What the body did, measured every ``control_period``: over the last slice (``margin``:
-    the smallest static stability margin [m], -inf when fewer than three feet carried load;
-    ``tilt`` the largest [rad]; ``height`` the lowest [m]; ``slip`` the largest horizontal travel
-    of a foot that stayed on the ground [m]) and over the run (``falls``, ``min_margin``,
-    ``max_tilt``, ``max_slip``)."""
+    the smallest static stability margin [m] of the feet on the ground, those that carried load
+    within ``contact_memory``, -inf on fewer than three; ``tilt`` the largest [rad]; ``height``
+    the lowest [m]; ``slip`` the largest horizontal travel of a foot that stayed on the ground
+    [m]) and over the run (``falls``, ``min_margin``, ``max_tilt``, ``max_slip``, and ``rocks``:
+    the control steps on fewer than three loaded feet).
+
+    Why the feet of ``contact_memory`` and not those loaded at the instant: at 0.4 s slices,
+    0.11 to 0.15 s into a tripod's swing, when the swinging legs have just been lifted fast, the
+    body rocks onto two feet of the supporting tripod for one control step, the third 0.03 to 0.3
+    mm off the floor and unloaded while the centre of mass stays 16 to 27 mm inside the three feet's
+    triangle (measured on random headings, seeds 3 and 5 of 0-7): a moment of a dynamic rock, not
+    a loss of support. Counted from the loaded feet alone, that moment made the smallest margin
+    -inf in runs with no fall; it is counted in ``rocks`` instead."""
 
     margin: float = math.inf
     tilt: float = 0.0
     height: float = math.inf
     slip: float = 0.0
     falls: int = 0
+    rocks: int = 0
     min_margin: float = math.inf
     max_tilt: float = 0.0
     max_slip: float = 0.0
@@ -80,6 +92,7 @@ class Safety:
             "run_min_margin_m": self.min_margin,
             "run_max_tilt_rad": self.max_tilt,
             "run_max_slip_m": self.max_slip,
+            "run_rocks": self.rocks,
         }
 
 
@@ -98,6 +111,7 @@ class MujocoJoints(Joints):
         """Told ``watch(body, contact)`` at every control step, after the safety figures (a
         picture's frames)."""
         self._contact = np.zeros(6, dtype=bool)  # the foot sensors, read at every step
+        self._loaded_at = np.full(6, -math.inf)  # when each foot last carried load [s]
         self.begin_slice()
 
     def read(self) -> JointStates:
@@ -116,6 +130,7 @@ class MujocoJoints(Joints):
         data = self.body.data
         mujoco.mj_step(self.body.model, data, self._per_control)
         contact = self._contact = self.body.contact_forces() > self.params.contact_force
+        self._loaded_at[contact] = data.time
         self._grounded &= contact
         moved = np.hypot(*(data.site_xpos[self.body.sites][:, :2] - self._planted).T)
         slip = float(moved[self._grounded].max()) if self._grounded.any() else 0.0
@@ -141,7 +156,9 @@ class MujocoJoints(Joints):
 
     def _measure(self, contact: np.ndarray, slip: float) -> None:
         s, body = self.safety, self.body
-        margin, tilt, height = body.stability_margin(contact), body.tilt(), body.height()
+        ground = body.data.time - self._loaded_at <= self.params.contact_memory
+        margin, tilt, height = body.stability_margin(ground), body.tilt(), body.height()
+        s.rocks += int(contact.sum() < 3)
         s.margin, s.tilt, s.height = min(s.margin, margin), max(s.tilt, tilt), min(s.height, height)
         s.slip = max(s.slip, slip)
         s.min_margin, s.max_tilt = min(s.min_margin, margin), max(s.max_tilt, tilt)

@@ -6,3 +6,4 @@ from freegait_msgs.startup import quietly
 
 driver_node = quietly("freegait_driver.node")
 ros2_control_body = quietly("freegait_driver.ros2_control_body")
+calibrate_contact = quietly("freegait_driver.calibrate")

@@ -3,6 +3,7 @@ and the MuJoCo body generated from it agree, its legs' kinematics give the body'
 description freegait cannot use is refused with the reason."""
 
 import math
+import re
 
 import mujoco
 import numpy as np
@@ -181,3 +182,63 @@ def test_a_description_freegait_cannot_use_is_refused_with_the_reason(old, new, 
     assert old in TEXT
     with pytest.raises(DescriptionError, match=reason):
         Legs(TEXT.replace(old, new, 1))
+
+
+def rooted(root: str) -> str:
+    """The URDF with the body hung below a link ``root`` (a fixed joint, 6 cm up and turned)."""
+    return TEXT.replace(
+        '<link name="base_link">',
+        f'''<link name="{root}"/>
+  <joint name="{root}_joint" type="fixed">
+    <parent link="{root}"/>
+    <child link="base_link"/>
+    <origin xyz="0.3 -0.2 0.06" rpy="0 0 1.1"/>
+  </joint>
+  <link name="base_link">''',
+        1,
+    )
+
+
+def on_mounts(rpy: str = "0 0 0") -> str:
+    """The URDF with each coxa on a mount link of its own, fixed to the body where the coxa's
+    joint was, the coxa's own origin then at the mount's (turned by ``rpy`` on leg 3)."""
+    text = TEXT
+    for leg in range(1, 7):
+        pattern = (
+            rf'(<joint name="leg{leg}_coxa" type="revolute">\s*<parent link=)"base_link"'
+            r'(/>\s*<child link="[^"]+"/>\s*)<origin xyz="([^"]+)" rpy="([^"]+)"/>'
+        )
+        match = re.search(pattern, text)
+        turn = rpy if leg == 3 else "0 0 0"
+        mount = (
+            f'<link name="leg{leg}_mount"/>\n  <joint name="leg{leg}_mount_joint" type="fixed">'
+            f'<parent link="base_link"/><child link="leg{leg}_mount"/>'
+            f'<origin xyz="{match[3]}" rpy="{match[4]}"/></joint>\n  '
+        )
+        text = text.replace(
+            match[0],
+            f'{mount}{match[1]}"leg{leg}_mount"{match[2]}<origin xyz="0 0 0" rpy="{turn}"/>',
+        )
+    return text
+
+
+@pytest.mark.parametrize("text", [rooted("base_footprint"), rooted("world"), on_mounts()],
+                         ids=["base_footprint", "world", "mounts"])  # fmt: skip
+def test_the_body_is_the_coxas_common_parent_wherever_the_urdf_is_rooted(text):
+    legs = Legs(text)
+    assert legs.base == "base_link"
+    assert np.allclose(legs.hips, LEGS.hips, atol=1e-12)
+    assert np.allclose(legs.mount_yaw, LEGS.mount_yaw, atol=1e-12)
+    angles = np.random.default_rng(0).uniform(LEGS.lower, LEGS.upper)
+    assert np.allclose(legs.forward(angles), LEGS.forward(angles), atol=1e-12)
+
+
+def test_coxas_on_links_no_fixed_joint_joins_or_turned_off_the_vertical_are_refused():
+    apart = TEXT.replace(
+        '<parent link="base_link"/>\n    <child link="leg6_coxa_link"/>',
+        '<parent link="leg5_tibia_link"/>\n    <child link="leg6_coxa_link"/>',
+    )
+    with pytest.raises(DescriptionError, match="which no fixed joints join"):
+        Legs(apart)
+    with pytest.raises(DescriptionError, match="leg3_coxa: a mount turned about z only in base"):
+        Legs(on_mounts(rpy="0 0.2 0"))

@@ -70,15 +70,15 @@ def test_the_tripod_walks_the_body_on_random_headings_and_follows_the_plan():
 
 def test_at_half_a_second_a_slice_three_feet_carry_the_body_at_every_control_step():
     # docs/hardware.md, "The shortest safe slice": at the default 0.4 s the body, stopping at
-    # every slice, rests for moments on fewer than three loaded feet (no fall, no stop); at 0.5 s
-    # it does not
-    margins = {}
+    # every slice, rocks for moments onto fewer than three loaded feet (no fall, no stop; the
+    # margin of the feet on the ground stays positive); at 0.5 s it does not
+    rocks = {}
     for duration in (0.5, MujocoHardwareParams.slice_duration):
         hardware = MujocoHardware(MujocoHardwareParams(seed=1, slice_duration=duration, **HEADINGS))
         tripod_walk(DriverRobot(hardware), 60)
-        assert hardware.safety.falls == 0
-        margins[duration] = hardware.safety.min_margin
-    assert margins[0.5] > 0.005 and margins[MujocoHardwareParams.slice_duration] == -math.inf
+        assert hardware.safety.falls == 0 and hardware.safety.min_margin > 0.005
+        rocks[duration] = hardware.safety.rocks
+    assert rocks[0.5] == 0 and rocks[MujocoHardwareParams.slice_duration] > 0
 
 
 def test_where_footholds_are_scarce_the_body_walks_on_the_plans_footholds():
@@ -239,3 +239,40 @@ def test_the_feet_that_roll_are_carried_so_that_the_body_walks_as_planned():
         ratio[rolling] = sum(measured) / sum(planned)
     assert ratio[False] > 1.03  # the body walks further than planned
     assert abs(ratio[True] - 1.0) < 0.02
+
+
+def test_a_moment_on_two_loaded_feet_is_a_rock_counted_not_a_margin_of_minus_infinity():
+    # docs/hardware.md, "The stand-in's smallest stability margin": seed 3 of the random-heading
+    # scenario rocks onto two feet for a control step 0.15 s into slice 10's swing (foot 6
+    # 0.3 mm off the floor, the centre of mass 27 mm inside the tripod's triangle); the margin is
+    # that of the feet that carried load within contact_memory
+    hardware = MujocoHardware(MujocoHardwareParams(seed=3, **HEADINGS))
+    robot = DriverRobot(hardware)
+    for k in range(12):
+        robot.step([leg in TRIPODS[k % 2] for leg in range(1, 7)])
+    s = hardware.safety
+    assert s.rocks >= 1 and s.falls == 0
+    assert 0.005 < s.min_margin < 0.05
+    assert robot.counters["run_rocks"] == s.rocks  # in the driver's diagnostics
+
+
+@pytest.mark.parametrize("contact", ["effort", "position"])
+def test_without_foot_sensors_the_body_walks_on_its_joints_as_on_its_sensors(contact):
+    # the contact a robot without foot sensors senses: from its joints' efforts, or from their
+    # positions alone (contact_deflection); on flat ground each walks as the body's own sensors
+    # do (3 seeds x 150 slices of ccn, 0.3 % apart measured)
+    from freegait_gait.strategies import STRATEGIES
+
+    walked = {}
+    for mode in ("sensors", contact):
+        hardware = MujocoHardware(MujocoHardwareParams(seed=2, contact=mode, **HEADINGS))
+        assert hardware.sensing == mode
+        robot, strategy, advance = DriverRobot(hardware), STRATEGIES["ccn"](), 0.0
+        state = robot.observe()
+        for _ in range(60):
+            up = strategy.decide(state.slice, state.lifted, state.rear_margin).up
+            state, reward, *_ = robot.step(up)
+            advance += reward
+        walked[mode] = advance
+        assert robot.counters["cancelled_lifts"] == 0
+    assert walked[contact] == pytest.approx(walked["sensors"], rel=0.02)

@@ -2,12 +2,14 @@
 the body in-process, on the same seeds.
 
     bridge [--strategies tripod ccn] [--seeds 10] [--slices 300] [--realtime-factor 1]
-           [--controller forward_command_controller] [--trajectory step]
+           [--controller forward_command_controller] [--trajectory step] [--efforts measured]
 
 Through the bridge, each run is two processes over DDS, as a user with a robot runs them:
-``ros2_control_body`` (the MuJoCo body behind a controller manager's topics, at
-``--realtime-factor`` times realtime) and ``driver_node -p hardware:=ros2_control`` (on the
-paper's random-heading scenario, the seed's), commanded by this process slice by slice over the
+``ros2_control_body`` (the MuJoCo body behind its controller manager, at ``--realtime-factor``
+times realtime, the ``--controller`` active, its efforts as ``--efforts`` says: ``absent``, a
+robot without effort readings, which the driver then walks on its joints' positions) and
+``driver_node -p hardware:=ros2_control`` (on the paper's random-heading scenario, the seed's),
+commanded by this process slice by slice over the
 contract with the strategy's steps; in-process, the same strategy on the same seed walks
 ``MujocoHardware`` (``physics``). Per strategy, mean and spread over the seeds: the advance the
 driver measured through the bridge (leg odometry, its reward), the body's true advance there (its
@@ -39,9 +41,10 @@ from rclpy.context import Context
 from rclpy.executors import SingleThreadedExecutor
 from rclpy.node import Node
 
+from freegait_driver.controller_manager import BROADCASTER, FORWARD, TRAJECTORY
 from freegait_driver.mujoco_hardware import MujocoHardwareParams
 from freegait_driver.ros2_control_body import DIAGNOSTIC_NAME as BODY
-from freegait_driver.ros2_control_body import GROUND_TRUTH
+from freegait_driver.ros2_control_body import EFFORTS, GROUND_TRUTH
 from freegait_gait.launcher import child_setup
 from freegait_lab.physics import strategy_of, walk
 from freegait_msgs import contract
@@ -49,6 +52,8 @@ from freegait_msgs.msg import LegStates, Reward, StepCommand
 
 SLICE = MujocoHardwareParams.slice_duration + MujocoHardwareParams.landing_duration
 """A slice's duration on the body, its landing included [s]."""
+CONTROLLERS = {"forward_command_controller": FORWARD, "joint_trajectory_controller": TRAJECTORY}
+"""The stand-in's position controllers, by their type (its controllers.yaml's names)."""
 QUANTILES = ("median", "p95", "max")
 """The driver's timing figures of each run (ros2_control.Ros2ControlJoints.status)."""
 
@@ -147,13 +152,16 @@ class Commander(Node):
 
 def through_bridge(name: str, seed: int, slices: int, rules: str | None, args, domain: int) -> dict:
     """One run of ``name`` on ``seed`` through the bridge."""
+    controller = CONTROLLERS[args.controller]
     body = _start([_executable("freegait_driver", "ros2_control_body"), "--ros-args",
-                   "-p", f"realtime_factor:={args.realtime_factor}"], domain)  # fmt: skip
+                   "-p", f"realtime_factor:={args.realtime_factor}",
+                   "-p", f"efforts:={args.efforts}",
+                   "-p", f"active_controllers:={BROADCASTER},{controller}"], domain)  # fmt: skip
     driver = _start([_executable("freegait_driver", "driver_node"), "--ros-args",
                      "-p", "hardware:=ros2_control", "-p", f"seed:={seed}",
                      "-p", "initial_posture:=random", "-p", "heading_mean_slices:=20.0",
-                     "-p", f"controller:={args.controller}", "-p", f"trajectory:={args.trajectory}",
-                     "-p", "state_timeout:=2.0", "-p", "start_timeout:=30.0"], domain)  # fmt: skip
+                     "-p", f"controller_name:={controller}", "-p", f"trajectory:={args.trajectory}",
+                     "-p", "start_timeout:=30.0"], domain)  # fmt: skip
     context = Context()
     rclpy.init(context=context, domain_id=domain)
     executor = SingleThreadedExecutor(context=context)
@@ -211,6 +219,7 @@ def main(argv: list[str] | None = None) -> int:
         choices=["forward_command_controller", "joint_trajectory_controller"],
     )
     parser.add_argument("--trajectory", default="step", choices=["step", "motion"])
+    parser.add_argument("--efforts", default="measured", choices=EFFORTS)
     parser.add_argument("--domain", type=int, default=120 + os.getpid() % 50)
     args = parser.parse_args(argv)
     if "learned" in args.strategies and not args.rules:
@@ -219,7 +228,8 @@ def main(argv: list[str] | None = None) -> int:
     print(f"the random-heading scenario, seeds {seeds.start}-{seeds.stop - 1} x {args.slices} "
           f"slices; the bridge: {args.controller}" + (f" ({args.trajectory})" if
           args.controller == "joint_trajectory_controller" else "") +
-          f", the body at {args.realtime_factor:g} x realtime\n")  # fmt: skip
+          f", efforts {args.efforts}, the body at {args.realtime_factor:g} x "
+          "realtime\n")  # fmt: skip
     print("| strategy | bridge: driver's advance [mm/slice] | bridge: true advance | in-process "
           "advance | bridge / in-process (true) | falls: bridge, in-process | driver stopped: "
           "bridge, in-process | wall time a slice / its duration | joint-state gaps [ms]: "

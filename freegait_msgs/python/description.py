@@ -4,10 +4,13 @@ leg's chain, and the legs' forward and inverse kinematics (robot knowledge: nump
 
 The description is a URDF (the freegait hexapod's: ``urdf/hexapod.urdf`` of this package, on
 ``robot_description``) in which each leg i = 1..6 is a chain of three revolute joints,
-``leg<i>_coxa`` on the body (``base_link``), ``leg<i>_femur`` and ``leg<i>_tibia``, then a fixed
-joint to the link ``leg<i>_foot``, whose origin is the point the kinematics place (the centre of
-the foot sphere). What a chain may be (any hexapod of the coxa-femur-tibia kind): the coxa's
-mount turned about z only and its axis along z, either sign; the femur and the tibia joints
+``leg<i>_coxa`` on the body, ``leg<i>_femur`` and ``leg<i>_tibia``, then a fixed joint to the link
+``leg<i>_foot``, whose origin is the point the kinematics place (the centre of the foot sphere).
+The body is the coxas' common parent (``base_link`` in freegait's), wherever it hangs in the tree
+(many robots root theirs at ``base_footprint``, ``world`` or a dummy link); coxas mounted on links
+of their own, fixed to a common one, hang from that one, the fixed joints composed. What a chain
+may be (any hexapod of the coxa-femur-tibia kind): the coxa's mount, in the body, turned about z
+only and its axis along z, either sign; the femur and the tibia joints
 offset from the joint before them within the leg's vertical plane (no sideways offset), not
 turned, their axes along y, either sign. ``Legs`` refuses any other with the reason.
 
@@ -20,7 +23,7 @@ from __future__ import annotations
 
 import io
 from contextlib import redirect_stderr
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from pathlib import Path
 
 import numpy as np
@@ -97,7 +100,7 @@ class Legs:
     """The legs of a robot description (a URDF's text), their kinematics.
 
     Attributes:
-        base: the body's link, the root of every leg's chain (``base_link``).
+        base: the body's link, the coxas' common parent through fixed joints (``base_link``).
         joints: shape (6, 3), each leg's coxa, femur and tibia joint.
         hips: shape (6, 3), each coxa joint in the body frame [m].
         mount_yaw: shape (6,), the direction each leg's coxa frame points in [rad].
@@ -112,18 +115,16 @@ class Legs:
         missing = [f"leg{leg}_foot" for leg in LEGS if f"leg{leg}_foot" not in links]
         if missing:
             raise DescriptionError(f"no links {missing} (docs/hardware.md: the joint names)")
-        self.base = robot.get_root()
         chains = [[self._joint(joints, f"leg{leg}_{part}", part) for part in PARTS]
                   for leg in LEGS]  # fmt: skip
         for leg in LEGS:
-            parents = [self.base, *(f"leg{leg}_{p}" for p in PARTS[:2])]
-            for part, parent in zip(PARTS, parents, strict=True):
-                have = joints[f"leg{leg}_{part}"].parent
-                want = parent if part == "coxa" else joints[parent].child
+            for part, before in zip(PARTS[1:], PARTS[:2], strict=True):
+                have, want = joints[f"leg{leg}_{part}"].parent, joints[f"leg{leg}_{before}"].child
                 if have != want:
                     raise DescriptionError(
                         f"joint leg{leg}_{part}: its parent is {have}, not {want}"
                     )
+        self.base, chains = _mounted(robot, chains)
         feet = [self._foot(joints, leg) for leg in LEGS]
         self.joints = chains
         self.hips = np.array([chain[0].xyz for chain in chains])
@@ -159,8 +160,6 @@ class Legs:
         along = 2 if part == "coxa" else 1  # z for the coxa, y for the femur and the tibia
         if abs(abs(axis[along]) - 1.0) > 1e-9 or np.abs(np.delete(axis, along)).max() > 1e-9:
             raise DescriptionError(f"joint {name}: axis {axis.tolist()}, not along {'xyz'[along]}")
-        if part == "coxa" and np.abs(rpy[:2]).max() > 1e-12:
-            raise DescriptionError(f"joint {name}: a mount turned about z only (rpy {rpy})")
         if part != "coxa" and (np.abs(rpy).max() > 1e-12 or abs(xyz[1]) > 1e-12):
             raise DescriptionError(
                 f"joint {name}: offset within the leg's plane, not turned (xyz {xyz}, rpy {rpy})"
@@ -270,6 +269,54 @@ class Legs:
         floor = -STAND_HEIGHT + self.foot_radius
         z = np.where(np.asarray(lifted, dtype=bool), floor + STEP_HEIGHT, floor)
         return np.column_stack([np.asarray(feet, dtype=np.float64), z])
+
+
+def _transform(joint) -> np.ndarray:
+    """shape (4, 4): the homogeneous transform of a joint's origin (its child's frame in its
+    parent's), URDF's fixed-axis roll, pitch, yaw."""
+    xyz, (roll, pitch, yaw) = _origin(joint)
+    cr, sr, cp, sp, cy, sy = (f(a) for a in (roll, pitch, yaw) for f in (np.cos, np.sin))
+    out = np.eye(4)
+    out[:3, :3] = [[cy * cp, cy * sp * sr - sy * cr, cy * sp * cr + sy * sr],
+                   [sy * cp, sy * sp * sr + cy * cr, sy * sp * cr - cy * sr],
+                   [-sp, cp * sr, cp * cr]]  # fmt: skip
+    out[:3, 3] = xyz
+    return out
+
+
+def _mounted(robot: URDF, chains: list[list[Joint]]) -> tuple[str, list[list[Joint]]]:
+    """The body (the coxas' common parent, through fixed joints) and the chains with each coxa's
+    mount in it: the fixed joints between the body and the coxa's parent composed with the
+    coxa's origin, which must be turned about z only."""
+    by_child = {j.child: j for j in robot.joints}
+    ups = []  # per leg: (link, transform from it to the coxa joint), the coxa's parent upwards
+    for chain in chains:
+        coxa = robot.joint_map[chain[0].name]
+        link, t, up = coxa.parent, _transform(coxa), []
+        while True:
+            up.append((link, t))
+            joint = by_child.get(link)
+            if joint is None or joint.type != "fixed":
+                break
+            link, t = joint.parent, _transform(joint) @ t
+        ups.append(up)
+    common = [link for link, _ in ups[0] if all(link in dict(up) for up in ups[1:])]
+    if not common:
+        parents = sorted({up[0][0] for up in ups})
+        raise DescriptionError(
+            f"the coxas hang from {parents}, which no fixed joints join: the legs need one body"
+        )
+    body, out = common[0], []
+    for chain, up in zip(chains, ups, strict=True):
+        mount = dict(up)[body]
+        if np.abs(mount[2, :3] - [0.0, 0.0, 1.0]).max() > 1e-9:
+            raise DescriptionError(
+                f"joint {chain[0].name}: a mount turned about z only in {body} (rotation "
+                f"{np.round(mount[:3, :3], 6).tolist()})"
+            )
+        yaw = float(np.arctan2(mount[1, 0], mount[0, 0]))
+        out.append([replace(chain[0], xyz=mount[:3, 3].copy(), yaw=yaw), *chain[1:]])
+    return body, out
 
 
 def _sphere(link) -> float | None:

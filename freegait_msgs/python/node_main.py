@@ -56,12 +56,15 @@ def spin(node: Node, stopped: list[int]) -> None:
     leaves a callback as a fatal error with its trace before raising it, so the node's
     subscription and timer callbacks (all made in its constructor) hand theirs over instead: a
     robot that had to stop says ``stopped: <reason>`` alone (``run_node``). It ignores callback
-    groups; the nodes have one each, the default."""
+    groups; the nodes have one each, the default. A process of several nodes (the stand-in's
+    controller manager and controllers) lists the others in its node's ``parts``: they spin with
+    it."""
     failed: list[BaseException] = []
-    for entity in (*node.subscriptions, *node.timers):
-        entity.callback = _handing_over(entity.callback, failed)
     executor = EventsExecutor(context=node.context)
-    executor.add_node(node)
+    for each in (node, *getattr(node, "parts", ())):
+        for entity in (*each.subscriptions, *each.timers):
+            entity.callback = _handing_over(entity.callback, failed)
+        executor.add_node(each)
     try:
         while not stopped and not failed and node.context.ok():
             executor.spin_once(timeout_sec=SPIN_WAIT)
