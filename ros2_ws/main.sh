@@ -12,7 +12,8 @@
 #      out/learning_curve.png, with the rules learned on seed 0 saved to out/rules.json;
 #   5. the learning graph (sim, gait acting with the learned rules, learner: separate processes,
 #      lockstep) on the paper's scenario, starting from those rules and learning on, recorded to a
-#      rosbag2 bag, out/bag, and read back (bag_summary; bag_plot draws it to out/bag.png);
+#      rosbag2 bag, out/bag, and read back (bag_summary; bag_plot draws it to out/bag.png); the
+#      rules it learned on kept in out/graph_rules.json;
 #   6. the hexapod walking the tripod on the MuJoCo body (body_picture), drawn from its poses:
 #      out/body.png (snapshots) and out/body.gif (a few seconds).
 # SLICES (default 40) sets the length of run 1, ROS_DOMAIN_ID its DDS domain.
@@ -54,13 +55,14 @@ echo "== 4. Fig. 1: learning online from scratch, 20000 slices (out/learning_cur
 echo "== 5. the learning graph over DDS from the rules of step 4, recorded (out/bag)"
 rm -rf "$out/bag"
 share="$ws/install/freegait_gait/share/freegait_gait"
+# The learner resumes from a copy of the rules learning_curve learned on seed 0 and keeps what it
+# learns on in that copy (saved as it learns and at the stop), so out/rules.json stays step 4's.
+cp "$out/rules.json" "$out/graph_rules.json"
 cat > "$out/from_rules.yaml" <<EOF
-# The learner resumes from the rules learning_curve learned on seed 0 (and does not save them),
-# with its defaults, step 4's: consolidated, the gait acts greedily on them and the learner goes on.
+# With its defaults, step 4's: consolidated, the gait acts greedily on them and the learner goes on.
 /**/freegait_learner:
   ros__parameters:
-    rules_file: $out/rules.json
-    save_every: 0
+    rules_file: $out/graph_rules.json
 EOF
 "$ws/run" freegait_gait launch_graph --graph "$share/config/graph_learning.yaml" \
   --params "$share/config/experiment.yaml" --params "$out/from_rules.yaml" &

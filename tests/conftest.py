@@ -11,6 +11,7 @@ import time
 from collections.abc import Callable
 from pathlib import Path
 
+import numpy as np
 import pytest
 import rclpy
 from ament_index_python.packages import get_package_share_directory
@@ -22,6 +23,7 @@ from rclpy.executors import SingleThreadedExecutor
 from rclpy.node import Node
 from rclpy.qos import QoSProfile
 
+from freegait_learner import rulefile
 from freegait_msgs.contract import (
     CMD_VEL,
     COMMAND_QOS,
@@ -44,6 +46,16 @@ TOP = Path(__file__).resolve().parent.parent
 CONFIG = Path(get_package_share_directory("freegait_gait")) / "config"
 """freegait_gait's installed config: the graph files and parameter layers."""
 _domains = itertools.count(100 + os.getpid() % 50 * 2)
+
+
+@pytest.fixture(autouse=True)
+def ros_home(tmp_path, monkeypatch) -> Path:
+    """A ROS home directory of this test alone: the learners it starts, in its process or as
+    processes, keep their rules there (by default under ~/.ros), so that no test resumes from
+    another's."""
+    home = tmp_path / "ros_home"
+    monkeypatch.setenv("ROS_HOME", str(home))
+    return home
 
 
 @pytest.fixture
@@ -136,6 +148,25 @@ def empty_rule_updates(msg: RuleSet) -> list[int]:
     """The updates of the empty rule (id 0) in a rule message that carries it: one per slice
     learned."""
     return [u for i, u in zip(msg.ids, msg.updates, strict=True) if i == 0]
+
+
+ARRAYS = ("ids", "view_mask", "view_values", "command_mask", "command_values", "q", "e",
+          "confidence_index", "updates")  # fmt: skip
+"""A RuleSet message's rule arrays."""
+
+
+def stamp_of(msg: RuleSet) -> float:
+    """A message's stamp [s]."""
+    return msg.header.stamp.sec + msg.header.stamp.nanosec * 1e-9
+
+
+def same_rules(msg: RuleSet, saved: rulefile.RuleFile) -> bool:
+    """A snapshot holds exactly the rules of a rule file."""
+    r = saved.rules
+    ours = {"ids": r.ids, "view_mask": r.view_mask, "view_values": r.view_values,
+            "command_mask": r.command_mask, "command_values": r.command_values, "q": r.q,
+            "e": r.e, "confidence_index": r.i, "updates": r.updates}  # fmt: skip
+    return all(np.array_equal(np.asarray(getattr(msg, a)), ours[a]) for a in ARRAYS)
 
 
 def experience(k: int, held: bool = False, margins=(0.01,) * 6) -> Experience:

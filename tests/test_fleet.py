@@ -13,6 +13,8 @@ from rclpy.node import Node
 from rclpy.parameter import Parameter
 
 from freegait_gait.node import GaitNode, GaitNodeConfig
+from freegait_lab.experiment import SCENARIOS, learn
+from freegait_learner import rulefile
 from freegait_learner.node import DIAGNOSTIC_NAME as LEARNER_DIAGNOSTICS
 from freegait_learner.node import LearnerNode
 from freegait_msgs.contract import (
@@ -189,6 +191,42 @@ def test_a_fleet_gait_waits_when_its_robot_runs_too_far_ahead_of_the_learner(gra
         lambda: lags.append(stream.lag) or gait.last_slice >= stopped + 100, timeout=60
     )
     assert max(lags) <= 6 and stream.lost == 0
+
+
+def test_a_realtime_robot_whose_learner_stops_walks_on_with_the_rules_it_holds(graph, tmp_path):
+    # A fleet's robot in realtime (it goes on to its next slice whether or not its gait has
+    # answered): when its learner stops, max_lead (5 here) does not hold it: its gait acts with
+    # the rules it holds and the robot walks on; the learner, back, takes what the robot's
+    # history still holds. The learner resumes rules that walk (2000 slices learned in-process),
+    # so that what the robot does without it is walking, whatever it learned before it stopped.
+    path = tmp_path / "rules.json"
+    trained = learn("partial_rules", SCENARIOS["headings"], 0, 2000).learner
+    rulefile.save(trained.rules, path, trained.params)
+    fleet = [Parameter("strategy", value="learned"), Parameter("rules_in_step", value=False),
+             Parameter("max_lead", value=5)]  # fmt: skip
+    sim = graph.add(SimNode, namespace="/robot1", parameter_overrides=[
+        Parameter("mode", value="realtime"), Parameter("slice_period", value=0.02)])  # fmt: skip
+    gait = graph.add(GaitNode, namespace="/robot1", parameter_overrides=fleet)
+    learner = graph.add(
+        LearnerNode, namespace="/robot1", parameter_overrides=[
+            Parameter("robots", value="robot1"), Parameter("rules_file", value=str(path))],
+    )  # fmt: skip
+    rewards: dict[int, Reward] = {}
+    watch = graph.add(Node, node_name="realtime_watch", namespace="/robot1")
+    watch.create_subscription(Reward, REWARD, lambda m: rewards.setdefault(m.slice, m), WATCH_QOS)
+    graph.spin_until(lambda: (gait.last_slice or 0) >= 20, timeout=30)
+    graph.executor.remove_node(learner)
+    away = gait.last_slice
+    graph.spin_until(lambda: gait.last_slice >= away + 100, timeout=30)  # far beyond max_lead
+    assert gait.moves_on  # it found the robot does not wait for it
+    walked = [rewards[k] for k in range(away + 10, away + 100) if k in rewards]
+    assert len(walked) >= 80 and sum(r.held for r in walked) <= 1
+    assert sum(r.advance for r in walked) > 0.5  # about 3 m: walking, not standing
+    graph.executor.add_node(learner)
+    stream = learner.streams[0]
+    last = sim.states_msg.slice
+    graph.spin_until(lambda: (stream.next or 0) >= last, timeout=30)  # from the history
+    assert stream.lost == 0 and learner.learned + stream.held >= last - 1
 
 
 def test_a_fleet_of_two_walks_and_learns_into_one_rule_set(graph):

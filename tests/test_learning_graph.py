@@ -139,23 +139,24 @@ def test_save_reset_services_and_snapshot_for_late_joiners(graph, tmp_path):
     graph.spin_until(lambda: any(len(m.ids) == 37 for m in late))  # the initial controller
 
 
-def test_a_learner_resuming_from_rules_learned_otherwise_says_how(graph, tmp_path, capfd):
+def test_a_learner_refuses_rules_learned_otherwise_and_says_how(graph, tmp_path):
     path = tmp_path / "rules.json"
     paper = PartialRuleParams(**PRESETS["paper"])
     rulefile.save(CoreRules.initial(paper.initial_error), path, paper)
-    learner = graph.add(LearnerNode, parameter_overrides=[Parameter("rules_file", value=str(path))])
-    err = capfd.readouterr().err
+    with pytest.raises(ValueError) as refused:
+        graph.add(LearnerNode, parameter_overrides=[Parameter("rules_file", value=str(path))])
+    why = str(refused.value)
     assert (
-        f"{path} was learned with other parameters: gamma 0.5 (here 0.9), n_step 1 (here 3)" in err
+        f"{path} was learned with other parameters: gamma 0.5 (here 0.9), n_step 1 (here 3)" in why
     )
-    assert "support 0.0 (here 0.1)" in err and learner.params == PartialRuleParams()
+    assert "support 0.0 (here 0.1)" in why and "start_over" in why
 
 
 def test_frozen_rules_run_the_learned_gait_without_learning(graph, tmp_path):
     trained = learn("partial_rules", SCENARIOS["headings"], SEED, 600).learner
     path = tmp_path / "rules.json"
     rulefile.save(trained.rules, path, trained.params)
-    with pytest.raises(ValueError, match="rules_file must name an existing file"):
+    with pytest.raises(ValueError, match="learn is false: no rule file .* to act on"):
         graph.add(LearnerNode, parameter_overrides=[Parameter("learn", value=False)])
 
     seed, slices = SEED + 1, 60

@@ -13,7 +13,17 @@ from pathlib import Path
 import numpy as np
 import pytest
 from ament_index_python.packages import get_package_share_directory
-from conftest import CONFIG, Driver, empty_rule_updates, ended, processes_with, start, start_graph
+from conftest import (
+    CONFIG,
+    Driver,
+    empty_rule_updates,
+    ended,
+    processes_with,
+    same_rules,
+    stamp_of,
+    start,
+    start_graph,
+)
 from geometry_msgs.msg import Twist, Vector3
 from rclpy.node import Node
 from rclpy.parameter import Parameter
@@ -225,47 +235,66 @@ def test_fuzzing_every_input_of_the_learning_graph_crashes_nothing(graph, tmp_pa
     assert "dropped a message on" in out
 
 
-def test_a_killed_learner_is_respawned_and_resumes_from_its_file(graph, tmp_path):
-    rules_file = tmp_path / "rules.json"
-    save_every = 50
-    layer = tmp_path / "resume.yaml"
+@pytest.mark.parametrize("graph_file", ["graph_learning.yaml", "graph_fleet.yaml"])
+def test_a_killed_learner_is_respawned_and_resumes_from_its_file(graph, tmp_path, ros_home,
+                                                                 graph_file):  # fmt: skip
+    """kill -9 of the learner in mid-run, its rules in its default file: the launcher respawns
+    it, the graph goes on without a restart of the gait or the robot, and the learner resumes
+    with the rules of its last save, which has lost at most save_every of the slices learned
+    (the robots in realtime, a slice every 20 ms, as robots run: a save is written before the
+    next slice)."""
+    save_every = 50  # the default
+    rules_file = ros_home / "freegait" / "rules.json"
+    layer = tmp_path / "realtime.yaml"
     layer.write_text(
         (CONFIG / "experiment.yaml").read_text()
-        + f"freegait_learner:\n  ros__parameters:\n    rules_file: {rules_file}\n"
-        f"    save_every: {save_every}\n"
+        + "/**/freegait_sim:\n  ros__parameters:\n    mode: realtime\n    slice_period: 0.02\n"
     )
-    launcher = start_graph(CONFIG / "graph_learning.yaml", layer, domain=graph.domain)
+    launcher = start_graph(CONFIG / graph_file, layer, domain=graph.domain)
+    robot = "robot1" if graph_file == "graph_fleet.yaml" else ""
     learned: list[int] = []  # slices learned so far, by the empty rule's updates, each increment
+    snapshots: list[RuleSet] = []
     try:
-        watch = graph.add(Watch)
+        watch = graph.add(Watch, namespace=f"/{robot}" if robot else None)
         listener = graph.add(Node, node_name="rules_listener")
 
         def on_rules(msg: RuleSet) -> None:
             learned.extend(empty_rule_updates(msg))
 
-        listener.create_subscription(RuleSet, RULES, on_rules, RULES_QOS)
+        listener.create_subscription(RuleSet, "/" + RULES, on_rules, RULES_QOS)
+        listener.create_subscription(RuleSet, "/" + RULES_SNAPSHOT, snapshots.append, LATCHED_QOS)
         graph.spin_until(
             lambda: len(watch.rewards) >= 300 and rules_file.exists() and learned, timeout=60
         )
         learners = processes_with("learner_node", f"--params-file {layer}", exclude=launcher.pid)
         assert len(learners) == 1
+        killed = time.time()
         subprocess.run(["kill", "-9", str(learners[0])], check=True)
         at_kill = max(learned)  # the empty rule is updated once a slice learned
-        in_file = int(rulefile.load(rules_file).rules.updates[0])
-        resumed_before = len(watch.rewards)
-        # respawned after its delay; the robot goes on from the rules of the file
-        graph.spin_until(lambda: len(watch.rewards) >= resumed_before + 200, timeout=60)
-        # the new learner goes on from the file's rules (this node may discover it late)
-        graph.spin_until(lambda: max(learned) >= in_file + 150, timeout=60)
+        saved = rulefile.load(rules_file)
+        in_file = int(saved.rules.updates[0])
+        walked = len(watch.rewards)
+
+        def since_kill() -> list[RuleSet]:
+            return [m for m in snapshots if stamp_of(m) >= killed]
+
+        # respawned after its delay: its first snapshot is the file's rules (the listener gets
+        # the latest once it discovers the new learner: that one, or one learned on from it)
+        graph.spin_until(since_kill, timeout=60)
+        resumed = since_kill()[0]
+        assert int(resumed.updates[0]) >= in_file
+        assert int(resumed.updates[0]) > in_file or same_rules(resumed, saved)
+        graph.spin_until(lambda: len(watch.rewards) >= walked + 200, timeout=60)
+        graph.spin_until(lambda: max(learned) >= in_file + 100, timeout=60)  # it learns on
         after = processes_with("learner_node", f"--params-file {layer}", exclude=launcher.pid)
         assert len(after) == 1 and after != learners
     finally:
         code, out = stop(launcher)
-    assert "learner_node exited with -9, respawning" in out and f"resuming from {rules_file}" in out
-    # the file it resumed from had lost at most save_every of the slices seen learned (the file
-    # can be ahead of them: it is saved before the rules go out, and this listener lags behind)
+    assert "learner_node exited with -9, respawning" in out
+    assert f"resumed from {rules_file}: {len(saved.rules)} rules, {in_file} slices learned" in out
+    # the file had lost at most save_every of the slices seen learned (it can be ahead of them:
+    # a save is handed over before the rules go out, and this listener lags behind)
     assert at_kill - save_every <= in_file
-
     assert all(is_stable(s.lifted) for s in watch.states.values())
     assert all(is_stable(r.executed) for r in watch.rewards.values())
     assert code == 0, out

@@ -330,7 +330,8 @@ def joint_states(graph, names, positions, effort=None) -> None:
          "joint states lack the description's joints ['leg6_tibia']"),
         (list(JOINT_NAMES), None, [],
          "no controller manager answers on /controller_manager/list_controllers"),
-        (list(JOINT_NAMES), {"active": ()}, [], f"{FORWARD} is inactive: activate it"),
+        (list(JOINT_NAMES), {"active": ()}, [],
+         f"{FORWARD} is inactive (waited 6.0 s): activate it"),
         (list(JOINT_NAMES), {}, ["-p", "controller_name:=mine"], "has no controller mine"),
         (list(JOINT_NAMES), {"joints": JOINT_NAMES[:-1]}, [],
          f"{FORWARD} commands the joints ['leg1_coxa'"),
@@ -358,6 +359,20 @@ def test_the_driver_refuses_a_robot_it_cannot_drive_with_the_reason(
         out = stop(proc)
     assert proc.returncode == 1 and "cannot start" in out and reason in out, out
     assert "Traceback" not in out and "terminate called" not in out
+
+
+def test_joint_states_whose_positions_stay_nan_are_refused_with_the_reason(graph):
+    # a state interface reads NaN until the hardware's first read: waited for, not for ever
+    joint_states(graph, JOINT_NAMES, [float("nan")] * 18)
+    proc = driver(graph.domain, "-p", f"robot_description:={urdf_path()}",
+                  "-p", "start_timeout:=6.0")  # fmt: skip
+    try:
+        graph.spin_until(lambda: proc.poll() is not None, timeout=60)
+    finally:
+        out = stop(proc)
+    assert proc.returncode == 1, out
+    assert ("cannot start: no joint states on /joint_states within 6.0 s: their positions are not "
+            "finite: has the hardware read its joints yet?") in out  # fmt: skip
 
 
 def test_a_controller_that_does_not_follow_stops_the_robot(graph):

@@ -59,7 +59,7 @@
     step_height: 0.015
     # A foot reads as on the ground for this long after it last carried load [s] (our choice: a foot resting on the floor unloads for moments while other feet land; read as lifted, it was not lifted when commanded and the body stalled where footholds are scarce; docs/hardware.md).
     contact_memory: 0.05
-    # Where a robot has no foot sensors: a landing foot has found the ground once the vertical force its joints' measured efforts imply exceeds this [N] (a foot of the standing freegait hexapod carries about 3 N; docs/hardware.md, "Without foot contact sensors").
+    # contact effort: a landing foot has found the ground once the vertical force its joints' measured efforts imply exceeds this [N, for efforts in N m; in a servo's own unit, that unit per m: calibrate_contact] (a foot of the standing freegait hexapod carries about 3 N; docs/hardware.md, "Contact without foot sensors").
     contact_load: 0.5
     # How a foot is found on the ground: sensors (the robot's foot sensors); effort (the vertical force its joints' efforts imply, above contact_load); position (its joints' positions alone: at rest, the foot stands above where its targets put it by more than contact_deflection, its servos giving way under load); auto: sensors where the robot has them, else effort where its efforts carry information (finite, not constant), else position (docs/hardware.md).
     contact: auto
@@ -67,7 +67,7 @@
     contact_deflection: 0.00005
     # Carry each standing foot's centre by how far its sphere rolls over the floor, so that the body goes where the plan takes it (our choice; off: the plan's points are the centres, and the MuJoCo body walks 5 % further than planned; docs/hardware.md).
     rolling: true
-    # Period of the legs' control (new joint targets from the inverse kinematics) and of the measurements [s] (a servo bus's 100 Hz; a ros2_control robot: its controller manager's update period).
+    # Period of the legs' control (new joint targets from the inverse kinematics) and of the measurements [s] (a servo bus's 100 Hz; a ros2_control robot: joint_state_broadcaster's period, 1 / its update_rate).
     control_period: 0.01
     # Normal force above which a foot counts as on the ground [N] (our choice, under 2 % of the 3 N a foot of the standing body carries: at 0.5 N a foot on the floor under a light load read as lifted and stopped the driver in 9 of 20 runs of random stable commands; docs/hardware.md).
     contact_force: 0.05

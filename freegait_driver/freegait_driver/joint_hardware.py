@@ -80,10 +80,10 @@ class JointHardwareParams(SimHardwareParams):
     )
     contact_load: float = param(
         0.5,
-        "Where a robot has no foot sensors: a landing foot has found the ground once the vertical "
-        "force its joints' measured efforts imply exceeds this [N] (a foot of the standing "
-        'freegait hexapod carries about 3 N; docs/hardware.md, "Without foot contact '
-        'sensors").',
+        "contact effort: a landing foot has found the ground once the vertical force its joints' "
+        "measured efforts imply exceeds this [N, for efforts in N m; in a servo's own unit, that "
+        "unit per m: calibrate_contact] (a foot of the standing freegait hexapod carries about "
+        '3 N; docs/hardware.md, "Contact without foot sensors").',
     )
     contact: str = param(
         "auto",
@@ -109,8 +109,8 @@ class JointHardwareParams(SimHardwareParams):
     control_period: float = param(
         0.01,
         "Period of the legs' control (new joint targets from the inverse kinematics) and of the "
-        "measurements [s] (a servo bus's 100 Hz; a ros2_control robot: its controller "
-        "manager's update period).",
+        "measurements [s] (a servo bus's 100 Hz; a ros2_control robot: joint_state_broadcaster's "
+        "period, 1 / its update_rate).",
     )
 
     def __post_init__(self) -> None:

@@ -236,9 +236,12 @@ class Ros2ControlJoints(Joints):
             if self._error:
                 raise HardwareError(f"{topic}: {self._error}")
             if not came:
-                why = ("none came: is joint_state_broadcaster running?" if self._stale ==
-                       "none came" else f"{self._stale} (the hardware's first read not come? a "
-                       "URDF's <ros2_control> initial_value gives states before it)")  # fmt: skip
+                why = (
+                    f"{self._stale}: has the hardware read its joints yet? (a URDF's "
+                    "<ros2_control> initial_value gives states before that)"
+                )
+                if self._stale == "none came":
+                    why = "none came: is joint_state_broadcaster running?"
                 raise HardwareError(f"no joint states on {topic} within {p.start_timeout} s: {why}")
         if p.contact_topics:
             with self._changed:
@@ -269,15 +272,18 @@ class Ros2ControlJoints(Joints):
         lists it active; HardwareError with what the manager said by ``deadline``."""
         p, name = self.params, self.params.controller_name
         listing = self.node.create_client(ListControllers, f"{self.manager}/list_controllers")
-        said = f"no controller manager answers on {listing.srv_name}: is ros2_control_node running?"
+        what, advice = (f"no controller manager answers on {listing.srv_name}",
+                        "is ros2_control_node running?")  # fmt: skip
         while True:
             states = self._call(listing, ListControllers.Request(), deadline)
             if states is not None:
                 found = {c.name: c for c in states.controller}
                 mine = found.get(name)
                 if mine is None:
-                    said = (f"the controller manager has no controller {name} (it has "
-                            f"{sorted(found)}): load it (spawner {name})")  # fmt: skip
+                    what = (
+                        f"the controller manager has no controller {name} (it has {sorted(found)})"
+                    )
+                    advice = f"load it (spawner {name})"
                 elif mine.type not in CONTROLLER_TYPES:
                     raise HardwareError(
                         f"{name} is a {mine.type}: the driver commands a "
@@ -286,11 +292,11 @@ class Ros2ControlJoints(Joints):
                 elif mine.state == "active":
                     break
                 else:
-                    said = (f"{name} is {mine.state}: activate it (ros2 control "
-                            f"switch_controllers --activate {name}; the spawner activates it "
-                            "unless given --inactive)")  # fmt: skip
+                    what = f"{name} is {mine.state}"
+                    advice = (f"activate it (ros2 control switch_controllers --activate {name}; "
+                              "the spawner activates it unless given --inactive)")  # fmt: skip
             if time.monotonic() > deadline:
-                raise HardwareError(f"within {p.start_timeout} s: {said}")
+                raise HardwareError(f"{what} (waited {p.start_timeout} s): {advice}")
             time.sleep(0.1)
         with self._changed:
             self._active = True

@@ -80,7 +80,9 @@ class GaitNodeConfig:
         True,
         "A strategy that acts with learned rules (learned) waits for the rules learned from the "
         "slice before (lockstep: the run over the graph is the in-process one); false: it acts "
-        "with the latest rules it has (several robots feed one learner).",
+        "with the latest rules it has (several robots feed one learner). A robot that goes on "
+        "to its next slice while one waits (realtime) is answered with the rules held from then "
+        "on.",
     )
     max_lead: int = param(
         50,
@@ -88,7 +90,17 @@ class GaitNodeConfig:
         "slice to learn from this robot, in the rules' robots_next) before the gait waits for it, "
         "so that a learner slower than the fleet slows the robots instead of losing their slices "
         "(the experience history holds 1000) or acting on rules thousands of slices old; 0: "
-        "never wait.",
+        "never wait. Only a robot that waits for its gait (lockstep) is held so: see "
+        "max_lead_realtime.",
+    )
+    max_lead_realtime: int = param(
+        0,
+        "max_lead for a robot that goes on to its next slice without waiting for its gait "
+        "(realtime) [slices]: 0, never held: a realtime robot that loses its learner (a link "
+        "cut, a learner restarting) walks on with the rules it holds, and the learner counts "
+        "what it can no longer take as lost; above 0, held when that far ahead of the learner "
+        "(its slices then held: no advance), a choice for a fleet whose learner cannot keep up "
+        "(docs/fleet.md).",
     )
 
 
@@ -100,7 +112,7 @@ class GaitNode(Node):
         self.strategies = available_strategies()
         config = declare_parameters(self, GaitNodeConfig)
         self.seed, self.rules_in_step = config.seed, config.rules_in_step
-        self.max_lead = config.max_lead
+        self.max_lead, self.max_lead_realtime = config.max_lead, config.max_lead_realtime
         self.robot = self.get_namespace().strip("/")  # as the learner names this robot
         self.learner_at: tuple[int, int] | None = None  # newest (stamp [ns], robot's next slice)
         self.strategy = self._build(config.strategy)
@@ -110,6 +122,7 @@ class GaitNode(Node):
         self.repeats = 0  # states delivered again and answered again
         self.waiting: LegStates | None = None  # a state the strategy is not ready to answer yet
         self.waiting_since: float | None = None  # when it started to wait [s, monotonic]
+        self.moves_on = False  # the robot went on to a new slice while one waited (realtime)
         self.pub_command = self.create_publisher(
             StepCommand, STEP_COMMAND, HISTORY_QOS, event_callbacks=QUIET
         )
@@ -177,10 +190,12 @@ class GaitNode(Node):
 
     def ahead_of_learner(self, slice_: int) -> bool:
         """A fleet's gait (rules_in_step false) must wait: its robot is more than max_lead slices
-        ahead of what the learner has taken from it."""
-        if self.rules_in_step or not self.max_lead or self.learner_at is None:
+        ahead of what the learner has taken from it: ``max_lead``, or for a robot that goes on
+        by itself (realtime) ``max_lead_realtime``."""
+        lead = self.max_lead_realtime if self.moves_on else self.max_lead
+        if self.rules_in_step or not lead or self.learner_at is None:
             return False
-        return slice_ - self.learner_at[1] > self.max_lead
+        return slice_ - self.learner_at[1] > lead
 
     def from_the_future(self, stamp) -> str | None:
         """Rule messages are ordered by their stamps (the learner's clock): one stamped far ahead
@@ -236,12 +251,19 @@ class GaitNode(Node):
             self.repeats += 1
             self.pub_command.publish(self.answered[1])
             return
+        if self.waiting is not None and msg.slice > self.waiting.slice and not self.moves_on:
+            self.moves_on = True
+            self.get_logger().info(
+                f"slice {msg.slice} came while slice {self.waiting.slice} waited: the robot does "
+                "not wait for its gait (realtime): acting with the rules held from now on"
+            )
         ready = getattr(self.strategy, "ready", None)
+        in_step = self.rules_in_step and not self.moves_on
         if ready is not None and (
-            not ready(msg.slice if self.rules_in_step else None) or self.ahead_of_learner(msg.slice)
+            not ready(msg.slice if in_step else None) or self.ahead_of_learner(msg.slice)
         ):
             # lockstep determinism: act on slice k with the rules of k - 1; a fleet: not too far
-            # ahead of the learner
+            # ahead of the learner; a robot that goes on by itself: only until rules are here
             self.waiting = msg
             self.waiting_since = self.waiting_since or time.monotonic()
             return

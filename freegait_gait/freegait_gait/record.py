@@ -16,6 +16,7 @@ import sys
 from pathlib import Path
 
 import rclpy
+import yaml
 from ament_index_python.packages import get_package_share_directory
 from diagnostic_msgs.msg import DiagnosticArray
 from geometry_msgs.msg import Twist
@@ -122,8 +123,9 @@ def main(argv: list[str] | None = None) -> int:
 def summarize(path: str | Path) -> dict:
     """Read a recorded bag back (rosbags): message counts per topic, the slices whose leg states
     it holds and those whose experience it holds, each rewarded slice's advance [m] and whether a
-    rear border cut it, the CCN the gait saw in each slice, their total advance and the last
-    odometry position."""
+    rear border cut it, the CCN the gait saw in each slice, their total advance, the last
+    odometry position, and what the learner's rules started from (its first snapshot's origin,
+    parsed: the rule file it resumed from and its parameters; None without a learner)."""
     store = typestore()
     counts: dict[str, int] = {}
     states: set[int] = set()
@@ -132,6 +134,7 @@ def summarize(path: str | Path) -> dict:
     blocked: set[int] = set()
     ccn: dict[int, int] = {}
     last_odom = None
+    origin = None
     with Reader(path) as reader:
         for connection, _, data in reader.messages():
             counts[connection.topic] = counts.get(connection.topic, 0) + 1
@@ -147,6 +150,9 @@ def summarize(path: str | Path) -> dict:
             elif connection.msgtype == "freegait_msgs/msg/GaitState":
                 msg = store.deserialize_cdr(data, connection.msgtype)
                 ccn[int(msg.slice)] = int(msg.ccn)
+            elif connection.msgtype == "freegait_msgs/msg/RuleSet" and origin is None:
+                msg = store.deserialize_cdr(data, connection.msgtype)
+                origin = yaml.safe_load(msg.origin) if msg.snapshot else None
             elif connection.msgtype == "nav_msgs/msg/Odometry":
                 last_odom = store.deserialize_cdr(data, connection.msgtype).pose.pose.position
     return {
@@ -159,6 +165,7 @@ def summarize(path: str | Path) -> dict:
         "ccn": ccn,
         "advance": sum(rewards.values()),
         "odom": None if last_odom is None else (last_odom.x, last_odom.y),
+        "origin": origin,
     }
 
 
@@ -174,6 +181,13 @@ def summary_main(argv: list[str] | None = None) -> int:
         first, last = s["slices"][0], s["slices"][-1]
         mean = s["advance"] / len(s["slices"]) * 1000
         print(f"slices {first}..{last}: advance {s['advance']:.3f} m, {mean:.2f} mm/slice")
+    if s["origin"] is not None:
+        o = s["origin"]
+        start = "the initial controller"
+        if "file" in o:
+            start = f"{o['file']} ({o['rules']} rules, {o['slices_learned']} slices learned)"
+        learner = ", ".join(f"{k} {v}" for k, v in o["learner"].items())
+        print(f"the learner started from {start}, with {learner}")
     return 0
 
 

@@ -38,9 +38,11 @@ from __future__ import annotations
 import argparse
 import json
 import os
+import shutil
 import signal
 import subprocess
 import sys
+import tempfile
 import time
 from pathlib import Path
 
@@ -196,10 +198,15 @@ class FleetRewards(Node):
 
 
 def _run(cmd: list[str], domain: int) -> subprocess.Popen:
-    env = os.environ | {"ROS_DOMAIN_ID": str(domain)}
-    return subprocess.Popen(
+    """``cmd`` as a process on ``domain``, with a ROS home of its own (removed by ``_stop``): a
+    learner it starts keeps its rules there, and starts from the initial controller."""
+    home = tempfile.mkdtemp(prefix="graph_bench-")
+    env = os.environ | {"ROS_DOMAIN_ID": str(domain), "ROS_HOME": home}
+    proc = subprocess.Popen(
         cmd, env=env, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, start_new_session=True
     )
+    proc.ros_home = home
+    return proc
 
 
 def _stop(proc: subprocess.Popen) -> None:
@@ -209,6 +216,7 @@ def _stop(proc: subprocess.Popen) -> None:
     except subprocess.TimeoutExpired:
         os.killpg(proc.pid, signal.SIGKILL)
         proc.wait()
+    shutil.rmtree(proc.ros_home, ignore_errors=True)
 
 
 class Session:

@@ -10,11 +10,12 @@ interlock included) for ``--slices`` slices; ``learned`` is the greedy gait of t
 ``--rules`` (learned on the kinematic model, deployed on the body); ``random`` commands one of the
 18 stable up sets at random every slice (seeded), the stability rule's whole range. Per run: the
 measured advance [mm/slice]; falls; whether the driver stopped on a reading that broke the
-stability rule (the run ends there); the smallest static stability margin and the largest foot slip
-over the run; and the kinematic model's advance for the same commands (the plan of each slice), its
-correlation with the measured one slice by slice and the mean error. The last line times the body
-against the kinematic model in the same run (slices per second, in-process, the gait's decision
-included).
+stability rule (the run ends there); the smallest static stability margin (of the feet on the
+ground: those that carried load within ``contact_memory``), the control steps on fewer than three
+loaded feet (rocks) and the largest foot slip over the run; and the kinematic model's advance
+for the same commands (the plan of each slice), its correlation with the measured one slice by
+slice and the mean error. The last line times the body against the kinematic model in the same
+run (slices per second, in-process, the gait's decision included).
 """
 
 from __future__ import annotations
@@ -94,6 +95,7 @@ def walk(
         "stopped": stopped,
         "falls": safety.falls,
         "margin": safety.min_margin,
+        "rocks": safety.rocks,
         "slip": safety.max_slip,
         "seconds": seconds,
         "walked": walked,
@@ -125,7 +127,8 @@ def row(duration: float, scenario: str, name: str, runs: list[dict]) -> str:
         f"{per_second:.1f} | "
         f"{planned.mean():.2f} ± {planned.std():.2f} | {corr:.3f} | {np.mean(a - b):+.2f} | "
         f"{sum(r['falls'] for r in runs)} | {sum(r['stopped'] for r in runs)} of {len(runs)} | "
-        f"{margin * 1000:.1f} | {max(r['slip'] for r in runs) * 1000:.1f} |"
+        f"{margin * 1000:.1f} | {sum(r['rocks'] for r in runs)} | "
+        f"{max(r['slip'] for r in runs) * 1000:.1f} |"
     )
 
 
@@ -167,8 +170,9 @@ def main(argv: list[str] | None = None) -> int:
         f"there){', rolling off' if args.no_rolling else ''}\n\n"
         "| slice [s] | scenario | strategy | measured advance [mm/slice] | advance per second of "
         "the body [mm/s] | kinematic model, same commands | correlation by slice | mean error "
-        "[mm] | falls | driver stopped | smallest stability margin [mm] | largest slip [mm] |\n"
-        "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |"
+        "[mm] | falls | driver stopped | smallest stability margin [mm] | control steps on fewer "
+        "than three loaded feet | largest slip [mm] |\n"
+        "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |"
     )
     for (duration, scenario, name), group in by.items():
         print(row(duration, scenario, name, group))

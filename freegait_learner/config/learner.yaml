@@ -6,13 +6,15 @@
   ros__parameters:
     # Seed of rule creation (the gait node's seed drives the acting).
     seed: 0
-    # Rule file (.yaml/.json) to resume from if it exists, and to save.
+    # The rule file (.yaml/.json) the learner resumes from at its start (and at a respawn) and keeps its rules in; empty: rules.json in freegait/<the node's namespace>/ under the ROS home directory ($ROS_HOME, else ~/.ros).
     rules_file: ""
-    # Save the rules to rules_file every this many slices; 0: never.
-    save_every: 0
+    # Save the rules to rules_file every this many slices learned [1] (beside the learning: a crash loses at most these and those learned while the last save was written), and when the learner stops; 0: only when it stops.
+    save_every: 50
+    # Start from the initial controller: the rule file there is moved aside (renamed <name>.<UTC time>.<suffix>, never deleted) and the new rules kept in its place.
+    start_over: false
     # Publish a full snapshot every this many slices [1]; at most 100 (the increments kept for late joiners) for a gait node that rejoins to catch up; 0: only at start, after a reset and at a new run.
     snapshot_every: 100
-    # false: run the learned gait without learning: the rules of rules_file (which must exist) are published and never change; the gait still samples their intervals.
+    # false: run the learned gait without learning: the rules of rules_file (which must exist; empty: the default one) are published and never change; the gait still samples their intervals.
     learn: true
     # Namespaces of the robots to learn from, comma-separated (e.g. robot1,robot2); empty: the one robot in the node's namespace.
     robots: ""

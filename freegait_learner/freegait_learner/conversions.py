@@ -29,11 +29,13 @@ def rule_set_msg(
     changed_ids: Sequence[int] | np.ndarray | None = None,
     removed_ids: list[int] | None = None,
     robots: dict[str, int] | None = None,
+    origin: str = "",
 ) -> RuleSetMsg:
     """A snapshot (``changed_ids`` None) or an increment: the rules with ``changed_ids`` and the
     ids removed since the previous message. ``stamp``: when it is published (it orders the
     messages, see ``RuleMirror.stale``). ``robots``: each robot's next slice to learn from (a
-    fleet's learner)."""
+    fleet's learner). ``origin``: a snapshot's, what the rules started from (the message's
+    comment)."""
     robots = robots or {}
     snapshot = changed_ids is None
     rows = slice(None) if snapshot else _rows(rules.ids, changed_ids)
@@ -50,6 +52,7 @@ def rule_set_msg(
         **{name: getattr(params, name) for name in EVALUATION},
         robots=list(robots),
         robots_next=list(robots.values()),
+        origin=origin if snapshot else "",
     )
 
 

@@ -18,12 +18,15 @@ whose increments are labelled by their count (the gait nodes act with the latest
 
 from __future__ import annotations
 
+import os
 import sys
+import time
 from collections import deque
 from dataclasses import asdict, dataclass
 from pathlib import Path
 
 import numpy as np
+import yaml
 from diagnostic_msgs.msg import DiagnosticArray
 from rclpy.exceptions import ParameterException
 from rclpy.node import Node
@@ -68,8 +71,23 @@ class LearnerNodeConfig:
     """Node parameters besides the algorithm's (``PartialRuleParams``)."""
 
     seed: int = param(0, "Seed of rule creation (the gait node's seed drives the acting).")
-    rules_file: str = param("", "Rule file (.yaml/.json) to resume from if it exists, and to save.")
-    save_every: int = param(0, "Save the rules to rules_file every this many slices; 0: never.")
+    rules_file: str = param(
+        "",
+        "The rule file (.yaml/.json) the learner resumes from at its start (and at a respawn) "
+        "and keeps its rules in; empty: rules.json in freegait/<the node's namespace>/ under "
+        "the ROS home directory ($ROS_HOME, else ~/.ros).",
+    )
+    save_every: int = param(
+        50,
+        "Save the rules to rules_file every this many slices learned [1] (beside the learning: "
+        "a crash loses at most these and those learned while the last save was written), and "
+        "when the learner stops; 0: only when it stops.",
+    )
+    start_over: bool = param(
+        False,
+        "Start from the initial controller: the rule file there is moved aside (renamed "
+        "<name>.<UTC time>.<suffix>, never deleted) and the new rules kept in its place.",
+    )
     snapshot_every: int = param(
         100,
         "Publish a full snapshot every this many slices [1]; at most 100 (the increments kept for "
@@ -79,7 +97,8 @@ class LearnerNodeConfig:
     learn: bool = param(
         True,
         "false: run the learned gait without learning: the rules of rules_file (which must "
-        "exist) are published and never change; the gait still samples their intervals.",
+        "exist; empty: the default one) are published and never change; the gait still samples "
+        "their intervals.",
     )
     robots: str = param(
         "",
@@ -89,6 +108,14 @@ class LearnerNodeConfig:
 
 
 DIAGNOSTIC_NAME = "freegait_learner: learner"
+
+
+def default_rules_file(namespace: str) -> Path:
+    """Where a learner in ``namespace`` keeps its rules by default: rules.json in
+    freegait/<namespace>/ under the ROS home directory ($ROS_HOME, else ~/.ros), as ROS tools
+    keep their files."""
+    home = Path(os.environ.get("ROS_HOME") or Path.home() / ".ros")
+    return home / "freegait" / namespace.strip("/") / "rules.json"
 
 
 def _stamp(states: LegStates) -> tuple[int, int]:
@@ -246,7 +273,10 @@ class LearnerNode(Node):
         super().__init__("freegait_learner", **kwargs)
         self.config = declare_parameters(self, LearnerNodeConfig)
         self.params = declare_parameters(self, PartialRuleParams)
+        self.path = Path(self.config.rules_file or default_rules_file(self.get_namespace()))
         self.learner = self._new_learner()
+        self.keeper = rulefile.Keeper(self.path) if self.config.learn else None
+        self.warned: str | None = None  # the save failure last warned of
         self.rng = np.random.default_rng([self.config.seed, 2])
         self.pub_rules = self.create_publisher(RuleSet, RULES, RULES_QOS, event_callbacks=QUIET)
         self.pub_snapshot = self.create_publisher(
@@ -258,7 +288,6 @@ class LearnerNode(Node):
         self.inputs = InputGuard(self)
         self.learned = 0  # slices learned from since the node started
         self.count = 0  # increments published (the label of the rules with several robots)
-        self.saved: int | None = None  # the label of the rules last saved
         names = [n.strip() for n in self.config.robots.split(",") if n.strip()]
         self.streams = [Stream(self, name) for name in names] or [Stream(self, "")]
         self.fleet = bool(names)
@@ -269,19 +298,42 @@ class LearnerNode(Node):
         self.get_logger().info(f"up: {len(self.learner.rules)} rules, {robots}")
 
     def _new_learner(self) -> PartialRuleLearner:
-        path = self.config.rules_file
-        exists = bool(path) and Path(path).exists()
-        if not self.config.learn and not exists:
-            raise ValueError(f"learn is false: rules_file must name an existing file, got {path!r}")
-        if not exists:
+        """The rules of the rule file (``path``) where it exists, else the initial controller;
+        ValueError for a file it cannot use (not a rule file, truncated, learned with other
+        parameters or features), which it leaves as it was."""
+        path, log = self.path, self.get_logger()
+        if self.config.start_over and path.exists():
+            log.info(f"starting over: the rules of {path} moved aside to {self._aside()}")
+        if not path.exists():
+            if not self.config.learn:
+                raise ValueError(f"learn is false: no rule file {path} to act on")
+            self._started({})
+            log.info(f"no rule file {path}: learning from the initial controller, kept there")
             return PartialRuleLearner(self.params)
         saved = rulefile.load(path)
-        self.get_logger().info(f"resuming from {path}")
         mine, theirs = asdict(self.params), asdict(saved.params)
         differ = [f"{k} {theirs[k]} (here {v})" for k, v in mine.items() if theirs[k] != v]
         if differ:
-            self.get_logger().warn(f"{path} was learned with other parameters: {', '.join(differ)}")
+            raise ValueError(
+                f"{path} was learned with other parameters: {', '.join(differ)}: give the "
+                "learner those, or start_over (the file is then moved aside)"
+            )
+        learned = int(saved.rules.updates[0])  # the empty rule's updates: every slice learned
+        self._started({"file": str(path), "rules": len(saved.rules), "slices_learned": learned})
+        log.info(f"resumed from {self.resumed}")
         return PartialRuleLearner(self.params, saved.rules)
+
+    def _started(self, resumed: dict) -> None:
+        """What the rules start from: ``resumed``, the rule file's (file, rules, slices_learned),
+        or none: the initial controller; in words for the log and the diagnostics (``resumed``),
+        and as the snapshots' origin, with the learner's parameters."""
+        self.resumed = ("{file}: {rules} rules, {slices_learned} slices learned".format(**resumed)
+                        if resumed else "the initial controller")  # fmt: skip
+        self.origin = yaml.safe_dump(resumed | {"learner": asdict(self.params)}, sort_keys=False)
+
+    def _aside(self) -> Path:
+        """Move the rule file aside (``rulefile.aside``, stamped with the UTC time now)."""
+        return rulefile.aside(self.path, time.strftime("%Y%m%dT%H%M%SZ", time.gmtime()))
 
     @property
     def next(self) -> int | None:
@@ -296,17 +348,27 @@ class LearnerNode(Node):
     # -- services ---------------------------------------------------------------------------
 
     def on_save(self, request, response):
-        if not self.config.rules_file:
-            response.success, response.message = False, "no rules_file parameter set"
+        if self.keeper is None:
+            response.success, response.message = False, "learn is false: nothing to save"
             return response
         self.save()
-        response.success, response.message = True, f"saved {len(self.learner.rules)} rules"
+        self.keeper.flush()
+        failure = self.keeper.failure
+        response.success = failure is None
+        response.message = failure or f"saved {len(self.learner.rules)} rules to {self.path}"
         return response
 
     def on_reset(self, request, response):
+        """Start over: the initial controller, the rule file moved aside (never deleted)."""
+        message = "rules reset to the initial controller"
+        if self.keeper is not None:
+            self.keeper.flush()
+            if self.path.exists():
+                message += f"; the rules before moved aside to {self._aside()}"
         self.learner = PartialRuleLearner(self.params)
+        self._started({})
         self.publish_snapshot(self.streams[0])
-        response.success, response.message = True, "rules reset to the initial controller"
+        response.success, response.message = True, message
         return response
 
     # -- work -------------------------------------------------------------------------------
@@ -343,13 +405,8 @@ class LearnerNode(Node):
             self.learned += 1
         self.count += 1
         label = self.count if self.fleet else msg.slice + 1  # the rules to act on the next slice
-        if (
-            self.config.learn
-            and self.config.save_every
-            and self.config.rules_file
-            and label % self.config.save_every == 0
-        ):
-            self.save()  # before the rules go out: whatever acted on them is in the file
+        if self.keeper and self.config.save_every and self.learned % self.config.save_every == 0:
+            self.save()  # before the rules go out: whatever acted on them goes to the file
         stamp = self.get_clock().now().to_msg()
         self.pub_rules.publish(
             rule_set_msg(
@@ -378,8 +435,19 @@ class LearnerNode(Node):
         return lr.changed_ids, lr.removed_ids
 
     def save(self) -> None:
-        rulefile.save(self.learner.rules, self.config.rules_file, self.params)
-        self.saved = self.count
+        """Keep the rules in the rule file (written beside the learning: ``rulefile.Keeper``)."""
+        self.keeper.keep(self.learner.rules, self.params, self.learned)
+
+    def destroy_node(self) -> None:
+        """A learner that stops (a stop signal, the launcher's stop) saves its rules first."""
+        if self.keeper is not None:
+            self.save()
+            self.keeper.close()
+            if self.keeper.failure:
+                self.get_logger().error(self.keeper.failure)
+            else:
+                self.get_logger().info(f"saved {len(self.learner.rules)} rules to {self.path}")
+        super().destroy_node()
 
     def every_second(self) -> None:
         """1 Hz: restarts that waited for their old robot to go; a snapshot when no slice passed
@@ -387,6 +455,10 @@ class LearnerNode(Node):
         gets back in step: in lockstep nothing else would reach it); publishers whose messages
         cannot arrive; diagnostics."""
         idle = [stream.every_second() for stream in self.streams]
+        failure = self.keeper.failure if self.keeper else None
+        if failure and failure != self.warned:
+            self.get_logger().warn(f"{failure}: learning goes on, the rules unsaved")
+        self.warned = failure
         self.inputs.check_publishers()
         if all(idle) and self.streams[0].next is not None:
             self.publish_snapshot(self.streams[0])
@@ -396,10 +468,13 @@ class LearnerNode(Node):
         """Rules held, slices learned, how far behind each robot's newest slice the learner is
         and how many of its slices it lost (WARN: it did not learn what the robot did), when it
         last saved, the inputs it dropped."""
+        keeper = self.keeper
         values = {
             "rules": len(self.learner.rules),
             "slices learned": self.learned,
-            "last saved at increment": self.saved,
+            "rule file": str(self.path),
+            "resumed from": self.resumed,
+            "last saved at slice learned": keeper.saved if keeper else None,
             "learning": self.config.learn,
         }
         for stream in self.streams:
@@ -410,6 +485,8 @@ class LearnerNode(Node):
         values |= self.inputs.counts
         dropped = sum(self.inputs.counts.values())
         problems = [f"{dropped} inputs dropped"] if dropped else []
+        if keeper and keeper.failure:
+            problems.append(keeper.failure)
         lost = sum(stream.lost for stream in self.streams)
         if lost:
             problems.append(f"{lost} slices lost (their experience never came), not learned")
@@ -418,7 +495,8 @@ class LearnerNode(Node):
     def publish_snapshot(self, stream: Stream, label: int | None = None) -> None:
         stamp = self.get_clock().now().to_msg()
         label = self.label(stream) if label is None else label
-        msg = rule_set_msg(self.learner.rules, self.params, label, stamp, robots=self.progress())
+        msg = rule_set_msg(self.learner.rules, self.params, label, stamp, robots=self.progress(),
+                           origin=self.origin)  # fmt: skip
         self.pub_snapshot.publish(msg)
 
     def progress(self) -> dict[str, int]:

@@ -17,6 +17,7 @@ import json
 import math
 import os
 import tempfile
+import threading
 from dataclasses import asdict, dataclass, fields
 from pathlib import Path
 
@@ -172,6 +173,79 @@ def save(rules: RuleSet, path: str | os.PathLike, params: PartialRuleParams) -> 
     except BaseException:
         os.unlink(tmp)
         raise
+
+
+def aside(path: str | os.PathLike, stamp: str) -> Path:
+    """Move the rule file ``path`` aside (renamed ``<name>.<stamp><suffix>`` in its folder, never
+    deleted: a learner starting over keeps what was learned); its new path."""
+    path = Path(path)
+    moved = path.with_name(f"{path.stem}.{stamp}{path.suffix}")
+    os.replace(path, moved)
+    return moved
+
+
+class Keeper:
+    """A rule file kept up to date beside the learning: ``keep`` hands a copy of the rules to a
+    thread of its own, which saves it (``save``: atomic, the folder made if missing), the newest
+    waiting at most (a save asked for while one is written replaces the one waiting); ``flush``
+    waits until the last one asked for is written. A save that fails (a folder it cannot write,
+    a full disk) leaves the file as it was and is recorded in ``failure``, the learning goes on.
+
+    Attributes:
+        saved: the label of the rules last written (None: none yet).
+        failure: why the last save failed (None: it did not).
+    """
+
+    def __init__(self, path: str | os.PathLike) -> None:
+        self.path = Path(path)
+        self.saved: int | None = None
+        self.failure: str | None = None
+        self._waiting: tuple | None = None
+        self._busy = False
+        self._changed = threading.Condition()
+        self._closed = False
+        self._thread = threading.Thread(target=self._run, daemon=True)
+        self._thread.start()
+
+    def keep(self, rules: RuleSet, params: PartialRuleParams, label: int) -> None:
+        """Save these rules (a copy: learning goes on with the originals), labelled ``label``."""
+        copy = RuleSet(**{a: getattr(rules, a).copy() for a in RuleSet.ARRAYS},
+                       n_initial=rules.n_initial, next_id=rules.next_id,
+                       features=rules.features)  # fmt: skip
+        with self._changed:
+            self._waiting = (copy, params, label)
+            self._changed.notify_all()
+
+    def flush(self) -> None:
+        with self._changed:
+            self._changed.wait_for(lambda: self._waiting is None and not self._busy)
+
+    def close(self) -> None:
+        """Write what waits, then stop the thread."""
+        self.flush()
+        with self._changed:
+            self._closed = True
+            self._changed.notify_all()
+        self._thread.join()
+
+    def _run(self) -> None:
+        while True:
+            with self._changed:
+                self._changed.wait_for(lambda: self._waiting is not None or self._closed)
+                if self._waiting is None:
+                    return
+                (rules, params, label), self._waiting, self._busy = self._waiting, None, True
+            try:
+                self.path.parent.mkdir(parents=True, exist_ok=True)
+                save(rules, self.path, params)
+                failure = None
+            except OSError as exc:
+                failure = f"cannot save the rules to {self.path}: {exc}"
+            with self._changed:
+                self.failure, self._busy = failure, False
+                if failure is None:
+                    self.saved = label
+                self._changed.notify_all()
 
 
 def load(path: str | os.PathLike) -> RuleFile:

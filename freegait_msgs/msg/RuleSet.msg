@@ -46,3 +46,8 @@ float64 support           # once consolidating, an action is a candidate only if
 string[] robots           # the robots' namespaces (without slashes), as the learner names them
 uint64[] robots_next      # each robot's next slice to learn from (its slices before it are taken;
                           # 0 until the learner has taken a slice of the robot's run)
+# Snapshots: what the learner's rules started from, so that a recording can be explained. YAML:
+# file (the rule file it resumed from at its start), rules and slices_learned (the file's then),
+# learner (its parameters); empty on increments, "{}" after a start from the initial controller
+# with the learner's parameters only.
+string origin

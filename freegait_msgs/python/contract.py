@@ -178,8 +178,9 @@ ENDPOINTS = {
         "publishes": {RULES: RULES_QOS, RULES_SNAPSHOT: LATCHED_QOS, DIAGNOSTICS: STREAM_QOS},
         "subscribes": {EXPERIENCE: EXPERIENCE_QOS, LEG_STATES: TAKE_ALL_QOS},
         "services": {
-            "~/save": "std_srvs/srv/Trigger: save the rules to rules_file now.",
-            "~/reset": "std_srvs/srv/Trigger: start again from the initial rules.",
+            "~/save": "std_srvs/srv/Trigger: save the rules to the rule file now.",
+            "~/reset": "std_srvs/srv/Trigger: start again from the initial rules (the rule file "
+            "moved aside).",
         },
     },
 }
