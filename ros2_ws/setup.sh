@@ -9,7 +9,9 @@
 #   * otherwise: ROS 2 Jazzy's core comes from pinned PyPI wheels (requirements-ros.txt).
 set -euo pipefail
 
-ws="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
+# the physical path: a checkout reached through a symbolic link builds as itself (the build stamp
+# names the packages' paths)
+ws="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd -P)"
 top="$(dirname "$ws")"
 venv="$ws/.venv"
 stamps="$venv/.freegait-stamps"
@@ -94,3 +96,4 @@ if [ "$(cat "$stamps/build" 2>/dev/null)" != "$want" ] || [ ! -d "$ws/install" ]
     || { tail -n 40 "$stamps/build.log" >&2; echo "freegait setup: colcon build failed" >&2; exit 1; }
   echo "$want" > "$stamps/build"
 fi
+echo "freegait setup: ready (ros2_ws/install; source ros2_ws/env.sh for a shell)"

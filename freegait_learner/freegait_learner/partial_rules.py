@@ -121,7 +121,7 @@ class PartialRuleParams:
         "Slices learned after which the learner consolidates what it knows: it acts greedily "
         "(no exploration), creates no rules, and each rule's q and e average all its updates "
         "(no learning-rate floor alpha) (our switch, a quarter of the README's budget of 20000 "
-        "slices; 0: never, the paper's and the paper preset's; docs/learner.md, "
+        "slices; 0: never, the paper's and the paper preset's; docs/studies.md, "
         '"Online learning that stops paying").',
     )
     pessimism: int = param(
@@ -129,7 +129,7 @@ class PartialRuleParams:
         "Once consolidating, each action is valued by the lowest q among its this many most "
         "relevant rules (the empty rule where it has fewer), not by its winner's alone: a rule "
         "fitted on a wider view is overruled by one that knows the situation better (our "
-        "switch; 0 or 1: the winner's, the paper's; docs/learner.md, \"Online learning that "
+        "switch; 0 or 1: the winner's, the paper's; docs/studies.md, \"Online learning that "
         'stops paying").',
     )
     support: float = param(
@@ -140,14 +140,14 @@ class PartialRuleParams:
         "action whose support is below this fraction of the best-supported action's is not a "
         "candidate (every action is where no rule singles one out) (our switch, as "
         "batch-constrained offline RL keeps to the actions of its data; 0: every action, the "
-        "paper's and the paper preset's; docs/learner.md, "
+        "paper's and the paper preset's; docs/studies.md, "
         '"Keeping to what the rules know").',
     )
     features: str = param(
         "paper",
         "The situation's features: paper, the paper's 12 bits; margins, those and two bits per "
         "leg on its rear margin, below 10 mm and below 25 mm (24 bits, beyond the paper; "
-        "docs/learner.md).",
+        "docs/studies.md).",
     )
 
     def __post_init__(self) -> None:

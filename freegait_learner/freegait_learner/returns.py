@@ -4,7 +4,7 @@
 The paper's target values a slice by its reward and the value of the next situation, q* = r +
 γ v(s'). In this task the situation does not show where the feet are, so v(s') averages over
 postures that the 12 features cannot tell apart, and a step out of phase, whose cost comes a few
-slices later, looks as good as the tripod's (docs/learner.md, "The gap to the tripod"). With
+slices later, looks as good as the tripod's (docs/studies.md, "The gap to the tripod"). With
 ``n`` > 1 a slice is learned once the rewards of ``n`` slices of its stream are known, toward
 
     q* = c (r_t + γ r_(t+1) + ... + γ^(n-1) r_(t+n-1) + γ^n v(s_(t+n))),
