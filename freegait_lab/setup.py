@@ -33,6 +33,7 @@ setup(
             "bridge = freegait_lab.bridge:main",
             "body_picture = freegait_lab.body_picture:main",
             "policy_search = freegait_lab.policy_search:main",
+            "stability_rules = freegait_lab.stability_rules:main",
         ],
     },
 )

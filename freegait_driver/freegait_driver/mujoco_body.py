@@ -20,6 +20,7 @@ import numpy as np
 
 from freegait_msgs.description import PARTS, STAND_HEIGHT
 from freegait_msgs.robot import LEGS
+from freegait_msgs.workspace import support_margin
 from freegait_sim.terrain import Terrain
 
 MODEL = files("freegait_driver") / "models" / "hexapod.xml"
@@ -27,25 +28,6 @@ MODEL = files("freegait_driver") / "models" / "hexapod.xml"
 HOLE_DEPTH = 0.03
 """Depth of a hole in the body's floor [m]: twice a stepping foot's height, so that a foot
 lowered onto a hole to where the floor would be finds nothing under it."""
-
-
-def convex_hull(points: list[list[float]]) -> list[tuple[float, float]]:
-    """The convex hull of a few points in the plane, counter-clockwise, without collinear points
-    (Andrew's monotone chain: in plain Python, faster than numpy on six feet)."""
-    pts = sorted(map(tuple, points))
-
-    def turn(o, a, b) -> float:
-        return (a[0] - o[0]) * (b[1] - o[1]) - (a[1] - o[1]) * (b[0] - o[0])
-
-    chains = []
-    for ordered in (pts, pts[::-1]):  # the lower chain, then the upper one
-        chain: list[tuple[float, float]] = []
-        for p in ordered:
-            while len(chain) >= 2 and turn(chain[-2], chain[-1], p) <= 0:
-                chain.pop()
-            chain.append(p)
-        chains.append(chain[:-1])
-    return chains[0] + chains[1]
 
 
 def floor_with_holes(spec: mujoco.MjSpec, terrain: Terrain) -> mujoco.MjModel:
@@ -151,15 +133,7 @@ class Body:
         lies inside the support polygon of the feet in ``contact`` (shape (6,), bool), the
         distance to its nearest edge; negative outside it, -inf on fewer than three feet."""
         feet = self.data.site_xpos[self.sites][np.asarray(contact, dtype=bool), :2]
-        if len(feet) < 3:
-            return -math.inf
-        hull = convex_hull(feet.tolist())
-        cx, cy = (float(v) for v in self.data.subtree_com[self.base][:2])
-        # the signed distance to each edge, positive on its left: inside the counter-clockwise hull
-        return min(
-            ((bx - ax) * (cy - ay) - (by - ay) * (cx - ax)) / math.hypot(bx - ax, by - ay)
-            for (ax, ay), (bx, by) in zip(hull, hull[1:] + hull[:1], strict=True)
-        )
+        return support_margin(feet, self.data.subtree_com[self.base][:2])
 
     def body_on_floor(self) -> bool:
         """The body itself touches the floor (a fall)."""

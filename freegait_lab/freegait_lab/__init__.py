@@ -10,6 +10,8 @@ benchmark, apart from the nodes a robot runs. Its tools, each a console script
   of the paper's 12 features), ``baselines`` (stable-baselines3 on the same task),
   ``fleet_learning`` (one learner, several robots, in-process), ``top_rules`` (a rule file's
   most relevant rules);
+* the stability rules: ``stability_rules`` (what the geometric criterion allows on the intact
+  robot that the paper's rule forbids, and the reverse);
 * the physical body: ``physics`` (the gaits on the MuJoCo body against the kinematic model),
   ``body_picture`` (the body walking, drawn), ``bridge`` (the gaits through ros2_control's topics
   against the in-process body);

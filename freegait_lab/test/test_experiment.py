@@ -537,3 +537,27 @@ def test_the_policy_search_forks_the_robot_where_a_change_acts_and_follows_it():
         else:  # the same action in both forks: the same walk
             assert np.all(differences == 0.0)
     assert len(differences) > 10
+
+
+def test_the_geometric_criterion_is_the_papers_rule_at_the_nominal_posture_and_not_beside_it():
+    from freegait_lab.stability_rules import PAPER, compare, label, margins_of
+    from freegait_msgs.workspace import support_margin
+
+    nominal = SCENARIOS["headings"].nominal_points()  # x 0.1, 0, -0.1; y +-0.08
+    # a tripod's triangle, by hand: 0.1 * 0.08 / |(0.1, 0.16)| from the body centre
+    assert support_margin(nominal[[1, 2, 5]]) == pytest.approx(0.008 / math.hypot(0.1, 0.16))
+    assert support_margin(nominal[[0, 1]]) == -math.inf  # two feet: no polygon
+    assert support_margin(nominal[[0, 1, 2]], com=(0.2, 0.0)) < 0  # outside
+    # at the nominal posture a margin of 1 cm allows exactly the paper's 18 sets: two neighbours
+    # up leave the body centre on an edge of the others' polygon
+    assert np.array_equal(margins_of(nominal) >= 0.01, PAPER)
+    # every foot 3 cm ahead: the front pair may lift (3 cm inside the middle and rear feet), the
+    # rear pair may not, nor the tripods at 5 cm
+    ahead = margins_of(nominal + [0.03, 0.0])
+    assert ahead[0b000011] == pytest.approx(0.03) and ahead[0b110000] < 0
+    feet = np.array([nominal, nominal + [0.03, 0.0]])
+    c = compare(feet, np.array([0b001001, 0b010011]), margin=0.01)  # {1,4}; {1,2,5}
+    assert c["paper"] == 18 and c["geometric only"] == pytest.approx(9 / 2)
+    assert [share for _, share in c["most frequent"]] == [0.5] * 3  # each in the one slice
+    assert label(0b000011) == "{1,2}" and ahead[0b010011] == pytest.approx(0.017, abs=1e-3)
+    assert c["commanded short"] == 0.0  # {1,4} at nominal, {1,2,5} 1.7 cm inside

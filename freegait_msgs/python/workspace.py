@@ -180,3 +180,41 @@ def support_margins(
 def fallback(v: np.ndarray) -> np.ndarray:
     """A direction for points that do not move (only reachable with a linear part)."""
     return v if v[0] or v[1] else np.array([1.0, 0.0])
+
+
+def convex_hull(points: list[list[float]]) -> list[tuple[float, float]]:
+    """The convex hull of a few points in the plane, counter-clockwise, without collinear points
+    (Andrew's monotone chain: in plain Python, faster than numpy on six feet)."""
+    pts = sorted(map(tuple, points))
+
+    def turn(o, a, b) -> float:
+        return (a[0] - o[0]) * (b[1] - o[1]) - (a[1] - o[1]) * (b[0] - o[0])
+
+    chains = []
+    for ordered in (pts, pts[::-1]):  # the lower chain, then the upper one
+        chain: list[tuple[float, float]] = []
+        for p in ordered:
+            while len(chain) >= 2 and turn(chain[-2], chain[-1], p) <= 0:
+                chain.pop()
+            chain.append(p)
+        chains.append(chain[:-1])
+    return chains[0] + chains[1]
+
+
+def support_margin(feet: np.ndarray, com=(0.0, 0.0)) -> float:
+    """The static stability margin [m] of a centre of mass whose ground projection is ``com``
+    over the feet on the ground ``feet`` (shape (n, 2), the same frame [m]): the distance from
+    ``com`` to the nearest edge of their support polygon (the feet's convex hull); negative
+    outside it, -inf on fewer than three feet. The geometric stability criterion applies to any
+    body, with any legs lost (SPEC §1, "A leg lost")."""
+    if len(feet) < 3:
+        return -math.inf
+    hull = convex_hull(np.asarray(feet, dtype=float).tolist())
+    if len(hull) < 3:  # the feet in a line: no area to stand in
+        return -math.inf
+    cx, cy = (float(v) for v in com)
+    # the signed distance to each edge, positive on its left: inside the counter-clockwise hull
+    return min(
+        ((bx - ax) * (cy - ay) - (by - ay) * (cx - ax)) / math.hypot(bx - ax, by - ay)
+        for (ax, ay), (bx, by) in zip(hull, hull[1:] + hull[:1], strict=True)
+    )
