@@ -302,6 +302,9 @@ class LearnerNode(Node):
         ValueError for a file it cannot use (not a rule file, truncated, learned with other
         parameters or features), which it leaves as it was."""
         path, log = self.path, self.get_logger()
+        rulefile.is_json(path)  # a name it could not save to: refused now, not at the first save
+        if self.config.start_over and not self.config.learn:
+            raise ValueError("start_over with learn false: no rules to act on once they are aside")
         if self.config.start_over and path.exists():
             log.info(f"starting over: the rules of {path} moved aside to {self._aside()}")
         if not path.exists():
@@ -403,10 +406,10 @@ class LearnerNode(Node):
         elif self.config.learn:
             changed, removed = self.learn_slice(stream, msg)
             self.learned += 1
+            if self.config.save_every and self.learned % self.config.save_every == 0:
+                self.save()  # before the rules go out: whatever acted on them goes to the file
         self.count += 1
         label = self.count if self.fleet else msg.slice + 1  # the rules to act on the next slice
-        if self.keeper and self.config.save_every and self.learned % self.config.save_every == 0:
-            self.save()  # before the rules go out: whatever acted on them goes to the file
         stamp = self.get_clock().now().to_msg()
         self.pub_rules.publish(
             rule_set_msg(
@@ -441,7 +444,8 @@ class LearnerNode(Node):
     def destroy_node(self) -> None:
         """A learner that stops (a stop signal, the launcher's stop) saves its rules first."""
         if self.keeper is not None:
-            self.save()
+            if self.keeper.saved != self.learned:  # else the file holds them already
+                self.save()
             self.keeper.close()
             if self.keeper.failure:
                 self.get_logger().error(self.keeper.failure)

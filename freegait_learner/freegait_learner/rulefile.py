@@ -1,13 +1,14 @@
 """Rule sets as data: save and load as readable YAML (``.yaml``/``.yml``) or JSON (``.json``).
 
-Every rule is stored with its fields and, for people, its text ("if leg 2 up and leg 4 nearer
-than 6 -> leg 2 down: q ± e (n updates)"). Saving is atomic (a temporary file in the same folder,
-then a rename), so a crash never leaves half a file; loading checks every field and says what is
-wrong with a file instead of failing later. A file names the feature set its rules were learned on
-(``features``; a file without it is of the paper's); a learner on another set refuses the rules
-(``PartialRuleLearner``). It records the configuration they were learned with (``learner``: every
-``PartialRuleParams`` field), which a tool acting on the rules evaluates them with; a file saved
-before the key has the defaults.
+Every rule is stored with its fields and, in YAML, for people, its text ("if leg 2 up and leg 4
+nearer than 6 -> leg 2 down: q ± e (n updates)"); JSON, the fast format, keeps the fields alone
+(``top_rules`` prints a file's rules with their texts). Saving is atomic (a temporary file in the
+same folder, then a rename), so a crash never leaves half a file; loading checks every field and
+says what is wrong with a file instead of failing later. A file names the feature set its rules
+were learned on (``features``; a file without it is of the paper's); a learner on another set
+refuses the rules (``PartialRuleLearner``). It records the configuration they were learned with
+(``learner``: every ``PartialRuleParams`` field), which a tool acting on the rules evaluates them
+with; a file saved before the key has the defaults.
 """
 
 from __future__ import annotations
@@ -44,29 +45,24 @@ class RuleFile:
     params: PartialRuleParams
 
 
-def to_dict(rules: RuleSet, params: PartialRuleParams) -> dict:
-    """The rule set, learned with ``params``, as plain data."""
+def to_dict(rules: RuleSet, params: PartialRuleParams, text: bool = True) -> dict:
+    """The rule set, learned with ``params``, as plain data; ``text``: each rule with its text
+    for people too (the YAML files'; JSON, the fast format, keeps the fields alone)."""
+    names = ("id", "view_mask", "view_values", "command_mask", "command_values", "q", "e", "i",
+             "updates")  # fmt: skip
+    columns = [rules.ids, rules.view_mask, rules.view_values, rules.command_mask,
+               rules.command_values, rules.q, rules.e, rules.i, rules.updates]  # fmt: skip
+    values = zip(*(c.tolist() for c in columns), strict=True)
+    rows = [dict(zip(names, row, strict=True)) for row in values]
+    if text:
+        rows = [{"id": row["id"], "text": describe(rules, k)} | row for k, row in enumerate(rows)]
     return {
         "format": FORMAT,
         "features": rules.features,
         "learner": asdict(params),
         "n_initial": rules.n_initial,
         "next_id": rules.next_id,
-        "rules": [
-            {
-                "id": int(rules.ids[k]),
-                "text": describe(rules, k),
-                "view_mask": int(rules.view_mask[k]),
-                "view_values": int(rules.view_values[k]),
-                "command_mask": int(rules.command_mask[k]),
-                "command_values": int(rules.command_values[k]),
-                "q": float(rules.q[k]),
-                "e": float(rules.e[k]),
-                "i": int(rules.i[k]),
-                "updates": int(rules.updates[k]),
-            }
-            for k in range(len(rules))
-        ],
+        "rules": rows,
     }
 
 
@@ -146,7 +142,8 @@ def from_dict(data, source: str = "rule set") -> RuleFile:
     return RuleFile(rules, params)
 
 
-def _is_json(path: Path) -> bool:
+def is_json(path: Path) -> bool:
+    """A rule file's format by its name's suffix: JSON, or YAML; RuleFileError for another."""
     if path.suffix == ".json":
         return True
     if path.suffix in (".yaml", ".yml"):
@@ -158,13 +155,13 @@ def save(rules: RuleSet, path: str | os.PathLike, params: PartialRuleParams) -> 
     """Write ``rules``, learned with ``params``, to ``path`` atomically (YAML or JSON by the
     suffix)."""
     path = Path(path)
-    data = to_dict(rules, params)
-    as_json = _is_json(path)
+    as_json = is_json(path)
+    data = to_dict(rules, params, text=not as_json)
     fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
     try:
         with os.fdopen(fd, "w") as f:
             if as_json:
-                json.dump(data, f, indent=1)
+                f.write(json.dumps(data))  # one shot, no indent: the C encoder (dump has not)
             else:
                 yaml.safe_dump(data, f, sort_keys=False, allow_unicode=True, width=120)
             f.flush()
@@ -180,7 +177,13 @@ def aside(path: str | os.PathLike, stamp: str) -> Path:
     deleted: a learner starting over keeps what was learned); its new path."""
     path = Path(path)
     moved = path.with_name(f"{path.stem}.{stamp}{path.suffix}")
-    os.replace(path, moved)
+    for n in itertools.count(2):  # a second move aside within the same stamp: numbered
+        try:
+            os.link(path, moved)  # never onto a file already there
+            break
+        except FileExistsError:
+            moved = path.with_name(f"{path.stem}.{stamp}-{n}{path.suffix}")
+    os.unlink(path)
     return moved
 
 
@@ -239,7 +242,7 @@ class Keeper:
                 self.path.parent.mkdir(parents=True, exist_ok=True)
                 save(rules, self.path, params)
                 failure = None
-            except OSError as exc:
+            except Exception as exc:  # recorded, whatever it is: the thread goes on saving
                 failure = f"cannot save the rules to {self.path}: {exc}"
             with self._changed:
                 self.failure, self._busy = failure, False
@@ -252,7 +255,7 @@ def load(path: str | os.PathLike) -> RuleFile:
     """Read a rule set and its parameters saved by ``save``. Raises ``RuleFileError`` with the
     reason."""
     path = Path(path)
-    as_json = _is_json(path)
+    as_json = is_json(path)
     try:
         text = path.read_text()
         data = json.loads(text) if as_json else yaml.safe_load(text)

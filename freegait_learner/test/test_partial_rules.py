@@ -526,10 +526,39 @@ def test_a_failed_save_leaves_the_previous_file(tmp_path, monkeypatch):
     def broken(*args, **kwargs):
         raise OSError("disk full")
 
-    monkeypatch.setattr(rulefile.json, "dump", broken)
+    monkeypatch.setattr(rulefile.json, "dumps", broken)
     with pytest.raises(OSError, match="disk full"):
         rulefile.save(RuleSet.initial(0.05), path, PartialRuleParams())
     assert path.read_text() == before and list(tmp_path.iterdir()) == [path]
+
+
+def test_a_keeper_records_whatever_makes_a_save_fail_and_saves_on(tmp_path, monkeypatch):
+    keeper = rulefile.Keeper(tmp_path / "rules.json")
+    real = rulefile.save
+
+    def broken(*args, **kwargs):
+        raise ValueError("not an OSError")
+
+    monkeypatch.setattr(rulefile, "save", broken)
+    keeper.keep(three_rules(), PartialRuleParams(), 1)
+    keeper.flush()  # returns: the thread lives on
+    assert keeper.failure.endswith("not an OSError") and keeper.saved is None
+    monkeypatch.setattr(rulefile, "save", real)
+    keeper.keep(three_rules(), PartialRuleParams(), 2)
+    keeper.close()
+    assert keeper.failure is None and keeper.saved == 2
+    assert len(rulefile.load(tmp_path / "rules.json").rules) == len(three_rules())
+
+
+def test_moving_a_rule_file_aside_twice_with_one_stamp_keeps_both(tmp_path):
+    path = tmp_path / "rules.json"
+    path.write_text("first")
+    first = rulefile.aside(path, "20261225T000000Z")
+    path.write_text("second")
+    second = rulefile.aside(path, "20261225T000000Z")
+    assert (first.name, second.name) == ("rules.20261225T000000Z.json",
+                                         "rules.20261225T000000Z-2.json")  # fmt: skip
+    assert (first.read_text(), second.read_text()) == ("first", "second") and not path.exists()
 
 
 def test_q_learning_update_by_hand():
