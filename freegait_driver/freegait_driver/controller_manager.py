@@ -68,6 +68,7 @@ class Controller:
     lifecycle state, and an update each control period while active."""
 
     type: str = ""
+    every = 1  # the manager's updates between two of its own (joint_state_broadcaster's rate)
 
     def __init__(self, manager: Node, name: str, joints: list[str]) -> None:
         self.name, self.state, self.joints = name, "inactive", list(joints)
@@ -141,7 +142,6 @@ class ForwardCommandController(Controller):
         self.node.declare_parameter("joints", list(joints))
         self.node.declare_parameter("interface_name", "position")
         self._kept = np.zeros(0)  # the last command taken
-        self._applied = np.zeros(0)  # the last command applied
         self._index = np.array([JOINT_NAMES.index(n) for n in joints])  # data[i]'s joint
         self.node.create_subscription(Float64MultiArray, "~/commands", self.on_commands,
                                       COMMAND_QOS)  # fmt: skip
@@ -158,7 +158,7 @@ class ForwardCommandController(Controller):
         self._kept, self.took = data, True
 
     def activate(self, state: JointStates) -> None:
-        self._kept = np.full_like(self._applied, np.nan)
+        self._kept = np.full(len(self.joints), np.nan)
 
     def update(self, now: float, state: JointStates) -> np.ndarray | None:
         command = self._kept
@@ -168,7 +168,6 @@ class ForwardCommandController(Controller):
             self.log.error(f"command size ({len(command)}) does not match number of interfaces "
                            f"({len(self.joints)})", throttle_duration_sec=1.0)  # fmt: skip
             raise UpdateError(self.name)
-        self._applied = command
         out = np.full(len(JOINT_NAMES), np.nan)
         out[self._index] = command
         return out
@@ -293,7 +292,6 @@ class ControllerManager:
             FORWARD: ForwardCommandController(self.node, FORWARD, joints),
             TRAJECTORY: JointTrajectoryController(self.node, TRAJECTORY, joints, period),
         }
-        self.every = {BROADCASTER: every}
         unknown = [a for a in active if a not in self.controllers]
         if unknown:
             raise ValueError(f"active_controllers: no controllers {unknown} (loaded: "
@@ -379,7 +377,7 @@ class ControllerManager:
         for c in self.controllers.values():
             response.controller.append(ControllerState(
                 name=c.name, state=c.state, type=c.type, is_async=False,
-                update_rate=self.rate // self.every.get(c.name, 1),
+                update_rate=self.rate // c.every,
                 claimed_interfaces=c.command_interfaces if c.state == "active" else [],
                 required_command_interfaces=c.command_interfaces,
                 required_state_interfaces=c.state_interfaces,
@@ -420,7 +418,7 @@ class ControllerManager:
                     response.ok, response.message = False, problem
                     return response
                 messages.append(problem + "\n")
-            if names and not kept and any("no controller with this name" in m for m in messages):
+            if names and not kept and any(n not in self.controllers for n in names):
                 response.ok, response.message = False, "".join(messages)
                 return response
             lists.append(kept)

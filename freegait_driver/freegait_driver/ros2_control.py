@@ -52,14 +52,16 @@ from rclpy.executors import (
     SingleThreadedExecutor,
 )
 from rclpy.node import Node
-from rclpy.qos import QoSProfile, ReliabilityPolicy
 from sensor_msgs.msg import JointState
 from std_msgs.msg import Bool, Float64MultiArray, String
 from trajectory_msgs.msg import JointTrajectory, JointTrajectoryPoint
 
 from freegait_driver.hardware import HardwareError
 from freegait_driver.joint_hardware import JointHardware, JointHardwareParams, Joints, make_plan
-from freegait_msgs.contract import JOINT_STATES, LATCHED_QOS, ROBOT_DESCRIPTION
+
+# COMMAND_QOS (reliable, volatile, depth 10) is rclcpp's system default QoS, which the
+# controllers' command topics and joint_state_broadcaster's topic use
+from freegait_msgs.contract import COMMAND_QOS, JOINT_STATES, LATCHED_QOS, ROBOT_DESCRIPTION
 from freegait_msgs.description import JOINT_NAMES, DescriptionError, JointStates, Legs
 from freegait_msgs.params import param
 from freegait_msgs.robot import LEGS
@@ -72,9 +74,6 @@ CONTROLLER_TYPES = {
 """The controllers the driver commands, by their type in the controller manager: a
 forward_command_controller (its position variant, JointGroupPositionController, too) or a
 joint_trajectory_controller."""
-COMMAND_QOS = QoSProfile(depth=10, reliability=ReliabilityPolicy.RELIABLE)
-"""The controllers' command topics and joint_state_broadcaster's topic: rclcpp's system default QoS
-(reliable, volatile, depth 10), which they use."""
 ACTIVITY_QOS = LATCHED_QOS
 """The controller manager's ``~/activity``: reliable, transient local, depth 1."""
 GAP_PERIODS = 10

@@ -216,7 +216,7 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument(
         "--controller",
         default="forward_command_controller",
-        choices=["forward_command_controller", "joint_trajectory_controller"],
+        choices=list(CONTROLLERS),
     )
     parser.add_argument("--trajectory", default="step", choices=["step", "motion"])
     parser.add_argument("--efforts", default="measured", choices=EFFORTS)
