@@ -150,7 +150,11 @@ def summarize(path: str | Path) -> dict:
             elif connection.msgtype == "freegait_msgs/msg/GaitState":
                 msg = store.deserialize_cdr(data, connection.msgtype)
                 ccn[int(msg.slice)] = int(msg.ccn)
-            elif connection.msgtype == "freegait_msgs/msg/RuleSet" and origin is None:
+            elif (
+                connection.msgtype == "freegait_msgs/msg/RuleSet"
+                and origin is None
+                and "string origin" in connection.msgdef.data  # not in a bag from before it
+            ):
                 msg = store.deserialize_cdr(data, connection.msgtype)
                 origin = yaml.safe_load(msg.origin) if msg.snapshot else None
             elif connection.msgtype == "nav_msgs/msg/Odometry":

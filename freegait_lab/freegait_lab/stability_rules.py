@@ -40,21 +40,21 @@ def label(mask: int) -> str:
     return "{" + ",".join(str(i + 1) for i in range(6) if mask >> i & 1) + "}"
 
 
-def compare(feet: np.ndarray, commanded: np.ndarray, margin: float) -> dict:
-    """Both rules over slices: ``feet`` shape (T, 6, 2), ``commanded`` the masks commanded,
-    shape (T,). The mean sets allowed per slice by each rule, by the geometric criterion only and
-    by the paper's only, the geometric-only sets counted, and the fraction of slices whose
-    commanded set falls short of ``margin``."""
-    geometric = np.array([margins_of(f) >= margin for f in feet])  # (T, 64)
+def compare(margins: np.ndarray, commanded: np.ndarray, margin: float) -> dict:
+    """Both rules over slices: ``margins`` each slice's ``margins_of``, shape (T, 64),
+    ``commanded`` the masks commanded, shape (T,). The mean sets allowed per slice by each rule,
+    by the geometric criterion only and by the paper's only, the geometric-only sets counted, and
+    the fraction of slices whose commanded set falls short of ``margin``."""
+    geometric = margins >= margin
     only = geometric & ~PAPER
     counts = Counter(int(m) for row in only for m in MASKS[row])
-    short = ~geometric[np.arange(len(feet)), commanded]
+    short = ~geometric[np.arange(len(margins)), commanded]
     return {
         "geometric": geometric.sum(axis=1).mean(),
         "paper": float(PAPER.sum()),
         "geometric only": only.sum(axis=1).mean(),
         "paper only": (PAPER & ~geometric).sum(axis=1).mean(),
-        "most frequent": [(label(m), n / len(feet)) for m, n in counts.most_common(3)],
+        "most frequent": [(label(m), n / len(margins)) for m, n in counts.most_common(3)],
         "commanded short": short.mean(),
     }
 
@@ -72,8 +72,9 @@ def report(strategies, scenario: str, seeds: int, slices: int, margins, first_se
                   for seed in range(first_seed, first_seed + seeds)]  # fmt: skip
         feet = np.concatenate([t.feet for t in traces])
         commanded = np.concatenate([(t.up.astype(int) << np.arange(6)).sum(axis=1) for t in traces])
+        each = np.array([margins_of(f) for f in feet])  # (T, 64), for every margin
         for margin in margins:
-            c = compare(feet, commanded, margin)
+            c = compare(each, commanded, margin)
             frequent = ", ".join(f"{s} {share:.1%}" for s, share in c["most frequent"]) or "none"
             lines.append(
                 f"| {name} | {margin * 1000:g} | {c['geometric']:.2f} | {c['paper']:.0f} | "

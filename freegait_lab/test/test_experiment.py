@@ -540,7 +540,7 @@ def test_the_policy_search_forks_the_robot_where_a_change_acts_and_follows_it():
 
 
 def test_the_geometric_criterion_is_the_papers_rule_at_the_nominal_posture_and_not_beside_it():
-    from freegait_lab.stability_rules import PAPER, compare, label, margins_of
+    from freegait_lab.stability_rules import PAPER, compare, margins_of
     from freegait_msgs.workspace import support_margin
 
     nominal = SCENARIOS["headings"].nominal_points()  # x 0.1, 0, -0.1; y +-0.08
@@ -555,9 +555,16 @@ def test_the_geometric_criterion_is_the_papers_rule_at_the_nominal_posture_and_n
     # rear pair may not, nor the tripods at 5 cm
     ahead = margins_of(nominal + [0.03, 0.0])
     assert ahead[0b000011] == pytest.approx(0.03) and ahead[0b110000] < 0
-    feet = np.array([nominal, nominal + [0.03, 0.0]])
-    c = compare(feet, np.array([0b001001, 0b010011]), margin=0.01)  # {1,4}; {1,2,5}
-    assert c["paper"] == 18 and c["geometric only"] == pytest.approx(9 / 2)
-    assert [share for _, share in c["most frequent"]] == [0.5] * 3  # each in the one slice
-    assert label(0b000011) == "{1,2}" and ahead[0b010011] == pytest.approx(0.017, abs=1e-3)
+    margins = np.array([margins_of(nominal), ahead])
+    c = compare(margins, np.array([0b001001, 0b010011]), margin=0.01)  # {1,4}; {1,2,5}
+    assert c["geometric only"] == pytest.approx(9 / 2) and c["paper only"] == 0.0
+    assert compare(margins[:1], np.array([0b001001]), margin=0.01)["geometric"] == 18
+    frequent = dict(c["most frequent"])
+    assert set(frequent) <= {"{1,2}", "{1,3}", "{2,4}", "{1,3,4}", "{2,3,4}", "{1,2,5}", "{2,4,5}",
+                             "{1,2,6}", "{1,3,6}"} and set(frequent.values()) == {0.5}  # fmt: skip
+    assert ahead[0b010011] == pytest.approx(0.017, abs=1e-3)
     assert c["commanded short"] == 0.0  # {1,4} at nominal, {1,2,5} 1.7 cm inside
+    # a tripod at the nominal posture keeps 42.4 mm: short of 5 cm, not of 4 cm
+    tripod = compare(margins[:1], np.array([0b011001]), margin=0.05)  # {1,4,5}
+    assert tripod["commanded short"] == 1.0 and tripod["paper only"] > 0
+    assert compare(margins[:1], np.array([0b011001]), margin=0.04)["commanded short"] == 0.0
