@@ -14,6 +14,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 import rclpy
+import yaml
 from ament_index_python.packages import get_package_share_directory
 from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus
 from geometry_msgs.msg import Twist
@@ -158,6 +159,12 @@ ARRAYS = ("ids", "view_mask", "view_values", "command_mask", "command_values", "
 def stamp_of(msg: RuleSet) -> float:
     """A message's stamp [s]."""
     return msg.header.stamp.sec + msg.header.stamp.nanosec * 1e-9
+
+
+def origin_of(msg: RuleSet) -> dict:
+    """Where a snapshot's rules started from (its origin: the file, its rules and slices learned
+    then), the learner's parameters left out."""
+    return {k: v for k, v in yaml.safe_load(msg.origin).items() if k != "learner"}
 
 
 def same_rules(msg: RuleSet, saved: rulefile.RuleFile) -> bool:

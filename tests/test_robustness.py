@@ -18,6 +18,7 @@ from conftest import (
     Driver,
     empty_rule_updates,
     ended,
+    origin_of,
     processes_with,
     same_rules,
     stamp_of,
@@ -284,6 +285,9 @@ def test_a_killed_learner_is_respawned_and_resumes_from_its_file(graph, tmp_path
         resumed = since_kill()[0]
         assert int(resumed.updates[0]) >= in_file
         assert int(resumed.updates[0]) > in_file or same_rules(resumed, saved)
+        # whichever snapshot came first, it says it started from the file's rules
+        assert origin_of(resumed) == {"file": str(rules_file), "rules": len(saved.rules),
+                                       "slices_learned": in_file}  # fmt: skip
         graph.spin_until(lambda: len(watch.rewards) >= walked + 200, timeout=60)
         graph.spin_until(lambda: max(learned) >= in_file + 100, timeout=60)  # it learns on
         after = processes_with("learner_node", f"--params-file {layer}", exclude=launcher.pid)

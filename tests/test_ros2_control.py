@@ -207,7 +207,10 @@ def test_the_stand_in_serves_the_body_as_ros2_control_does(graph, interface):
         msg = robot.states[-1]
         assert list(msg.name) == list(JOINT_NAMES) and len(msg.velocity) == 18
         # efforts absent: joint_state_broadcaster fills NaN; the topic interface sends none
-        assert len(msg.effort) == 0 if topic_based else np.all(np.isnan(msg.effort))
+        if topic_based:
+            assert len(msg.effort) == 0
+        else:
+            assert len(msg.effort) == 18 and np.all(np.isnan(msg.effort))
         assert np.abs(robot.position() - STANDING).max() < 0.05  # standing on its nominal feet
         stamps = [s.header.stamp.sec + s.header.stamp.nanosec * 1e-9 for s in robot.states[-6:]]
         assert np.allclose(np.diff(stamps), 0.01)  # simulated time, whatever the wall clock does
@@ -273,7 +276,8 @@ def test_the_controller_manager_switches_as_upstream_and_reports_its_activity(gr
         graph.spin_until(lambda: len(robot.states) > count + 30, timeout=30)
         assert np.abs(robot.position() - STANDING).max() < 0.05
         # a wrong-length command makes the active controller's update fail: deactivated
-        robot.switch_to(graph, on=[FORWARD], off=[TRAJECTORY])
+        assert robot.switch_to(graph, on=[FORWARD], off=[TRAJECTORY]).ok
+        assert robot.controllers(graph)[FORWARD] == "active"
         robot.forward.publish(Float64MultiArray(data=STANDING[:17].tolist()))
         graph.spin_until(lambda: robot.controllers(graph)[FORWARD] == "inactive", timeout=30)
     finally:

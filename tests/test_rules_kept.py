@@ -17,6 +17,7 @@ from conftest import (
     Driver,
     empty_rule_updates,
     ended,
+    origin_of,
     same_rules,
     stamp_of,
     start,
@@ -93,6 +94,9 @@ def test_the_learning_graph_stopped_and_started_again_resumes_with_the_same_rule
     # or (discovery taking a second or more) a later one, which goes on from the file's.
     assert int(resumed.updates[0]) >= learned
     assert int(resumed.updates[0]) > learned or same_rules(resumed, saved)
+    # whichever snapshot came first, it says it started from the file's rules
+    assert origin_of(resumed) == {"file": str(path), "rules": len(saved.rules),
+                                   "slices_learned": learned}  # fmt: skip
     assert int(rulefile.load(path).rules.updates[0]) > learned  # it learned on, and kept that
 
 
@@ -150,7 +154,9 @@ def test_a_folder_it_cannot_write_is_warned_of_once_and_learning_goes_on(graph, 
     graph.spin_until(lambda: learner.learned >= 120, timeout=60)  # learning goes on
     err = capfd.readouterr().err
     assert err.count(f"cannot save the rules to {path}") == 1, err  # warned of once
-    assert not path.exists()
+    assert blocked.read_text() == "not a folder"  # in the way of the folder, left as it was
+    beside = sorted(p.name for p in tmp_path.iterdir() if p.name != "ros_home")  # the fixture's
+    assert beside == ["a_file"]  # nothing written beside it
 
 
 def test_starting_over_moves_the_old_file_aside(graph, tmp_path):

@@ -134,12 +134,16 @@ class Fleet:
         path = self.tmp / f"{robot}.jsonl"
         return records(path) if path.exists() else []
 
+    def reports(self) -> list[dict[str, str]]:
+        """The learner's diagnostics values, each report so far."""
+        path = self.tmp / "learner.jsonl"
+        return [r["values"] for r in records(path) if r.get("name") == LEARNER] if (
+            path.exists()) else []  # fmt: skip
+
     def status(self) -> dict[str, str]:
         """The learner's last diagnostics values."""
-        path = self.tmp / "learner.jsonl"
-        found = [r["values"] for r in records(path) if r.get("name") == LEARNER] if (
-            path.exists()) else []  # fmt: skip
-        return found[-1] if found else {}
+        reports = self.reports()
+        return reports[-1] if reports else {}
 
     def learned(self) -> int:
         return int(self.status().get("slices learned", 0))
@@ -228,7 +232,8 @@ def test_a_robot_that_loses_the_learners_link_walks_on(domain_id, tmp_path, robo
     counted = sum(int(values[f"{r}: {k}"]) for r in robots for k in ("slices held", "slices lost"))
     sent = sum(int(values[f"{r}: next slice"]) for r in robots)  # its runs start at slice 0
     assert int(values["slices learned"]) + counted == sent, values
-    assert all(int(values[f"{r}: next slice"]) > last[r] for r in robots)
+    # robot1's history (1000 slices, 100 s) held the whole cut: it lost none; the other none
+    assert all(values[f"{r}: slices lost"] == "0" for r in robots), values
 
 
 def test_with_multicast_off_static_peers_find_the_learner(domain_id, tmp_path):
@@ -241,8 +246,13 @@ def test_with_multicast_off_static_peers_find_the_learner(domain_id, tmp_path):
                                                                       names))  # fmt: skip
         try:
             wait(lambda: len(fleet.rewards("robot1")) >= 50, 60, "the robot walking")
-            time.sleep(5.0)
-            assert fleet.learned() == 0  # no discovery across the links without multicast
+            # five more of the learner's reports (1 Hz, its probe on its own computer) while the
+            # robot walks on: what the learner got of it meanwhile
+            reports = len(fleet.reports())
+            wait(lambda: len(fleet.reports()) >= reports + 5, 60, "the learner's reports")
+            values = fleet.status()
+            assert values["slices learned"] == "0"  # no discovery across the links
+            assert values["robot1: next slice"] == "None"  # nothing of robot1 came
         finally:
             fleet.stop()
         peers = {"robot1": {"ROS_STATIC_PEERS": net.address["learner"]},

@@ -186,6 +186,7 @@ def test_a_description_freegait_cannot_use_is_refused_with_the_reason(old, new, 
 
 def rooted(root: str) -> str:
     """The URDF with the body hung below a link ``root`` (a fixed joint, 6 cm up and turned)."""
+    assert TEXT.count('<link name="base_link">') == 1  # what the replacement hangs it on
     return TEXT.replace(
         '<link name="base_link">',
         f'''<link name="{root}"/>

@@ -275,4 +275,5 @@ def test_without_foot_sensors_the_body_walks_on_its_joints_as_on_its_sensors(con
             advance += reward
         walked[mode] = advance
         assert robot.counters["cancelled_lifts"] == 0
+    assert walked["sensors"] > 1.0  # walking, not stepping in place (1.38 m measured)
     assert walked[contact] == pytest.approx(walked["sensors"], rel=0.02)
